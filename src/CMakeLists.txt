@@ -1,0 +1,22 @@
+# camanim_core: the one library that does the work. Each module adds its own
+# sources and links its own third-party library privately.
+add_library(camanim_core STATIC)
+target_compile_features(camanim_core PUBLIC cxx_std_20)
+target_include_directories(camanim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(camanim_core PUBLIC glm::glm PRIVATE camanim_warnings)
+target_compile_definitions(camanim_core PUBLIC
+  CAMANIM_VERSION="${PROJECT_VERSION}"
+  $<$<BOOL:${CAMANIM_RENDERING}>:CAMANIM_RENDERING=1>)
+
+add_subdirectory(camanim/base)
+add_subdirectory(camanim/anim)
+add_subdirectory(camanim/camera)
+add_subdirectory(camanim/path)
+add_subdirectory(camanim/sequence)
+if(CAMANIM_RENDERING)
+  add_subdirectory(camanim/image)
+  add_subdirectory(camanim/scene)
+  add_subdirectory(camanim/render)
+endif()
+
+add_subdirectory(app)

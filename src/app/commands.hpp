@@ -1,0 +1,21 @@
+// Subcommand registration for the camanim executable. Each add_*_command()
+// declares its options on `app` and stores the action to run after parsing.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace camanim::app {
+
+// Runs the chosen subcommand and returns its exit code (see ExitCode).
+using CommandAction = std::function<int()>;
+
+void add_sample_command(CLI::App& app, CommandAction& action);
+void add_lint_command(CLI::App& app, CommandAction& action);
+#if CAMANIM_RENDERING
+void add_info_command(CLI::App& app, CommandAction& action);
+
+#endif
+
+}  // namespace camanim::app

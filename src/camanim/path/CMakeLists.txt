@@ -1,0 +1,2 @@
+target_sources(camanim_core PRIVATE path_file.cpp)
+target_link_libraries(camanim_core PRIVATE nlohmann_json::nlohmann_json)

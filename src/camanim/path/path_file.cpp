@@ -1,0 +1,310 @@
+#include "camanim/path/path_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "camanim/base/errors.hpp"
+#include "camanim/base/text.hpp"
+#include "camanim/camera/look_at.hpp"
+
+namespace camanim {
+
+namespace {
+
+using Json = nlohmann::json;
+
+// Up vectors closer than this to the line of sight leave the roll undefined.
+constexpr double kParallelUpDegrees = 1e-3;
+constexpr double kUnitTolerance = 1e-6;
+
+const char* type_name(const Json& value) {
+  switch (value.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::string: return "a string";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::object: return "an object";
+    case Json::value_t::discarded: return "nothing";
+    default: return "a number";
+  }
+}
+
+// Reads the fields of one JSON object, remembering which were used so that
+// unknown ones (typos) are reported with a suggestion.
+class ObjectReader {
+ public:
+  ObjectReader(const Json& object, std::string item, const std::string& source,
+               std::vector<std::string_view> known)
+      : object_(object), item_(std::move(item)), source_(source), known_(std::move(known)) {
+    if (!object_.is_object()) fail("", std::string("expected an object, got ") + type_name(object_));
+    for (const auto& [name, value] : object_.items()) {
+      (void)value;
+      if (std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
+      std::string problem = "unknown field '" + name + "'";
+      const std::string suggestion = closest_match(name, known_);
+      if (!suggestion.empty()) problem += " (did you mean '" + suggestion + "'?)";
+      fail("", problem);
+    }
+  }
+
+  bool has(std::string_view field) const { return object_.contains(field); }
+  const Json& at(std::string_view field) const { return object_.at(field); }
+
+  [[noreturn]] void fail(std::string_view field, const std::string& problem) const {
+    std::string item = item_;
+    if (!field.empty()) item += item.empty() ? std::string(field) : "." + std::string(field);
+    throw InputError(located_message(source_, item, problem));
+  }
+
+  double number(std::string_view field) const {
+    const Json& value = at(field);
+    if (!value.is_number()) fail(field, std::string("expected a number, got ") + type_name(value));
+    const double number = value.get<double>();
+    if (!std::isfinite(number)) fail(field, "must be a finite number");
+    return number;
+  }
+
+  double number_or(std::string_view field, double fallback) const {
+    return has(field) ? number(field) : fallback;
+  }
+
+  std::string string(std::string_view field) const {
+    const Json& value = at(field);
+    if (!value.is_string()) fail(field, std::string("expected a string, got ") + type_name(value));
+    return value.get<std::string>();
+  }
+
+  template <std::size_t N>
+  std::array<double, N> numbers(std::string_view field) const {
+    const Json& value = at(field);
+    const std::string expected = "expected an array of " + std::to_string(N) + " numbers";
+    if (!value.is_array()) fail(field, expected + ", got " + type_name(value));
+    if (value.size() != N) fail(field, expected + ", got " + std::to_string(value.size()) + " elements");
+    std::array<double, N> out{};
+    for (std::size_t i = 0; i < N; ++i) {
+      if (!value[i].is_number())
+        fail(field, expected + ", element " + std::to_string(i) + " is " + type_name(value[i]));
+      out[i] = value[i].get<double>();
+      if (!std::isfinite(out[i])) fail(field, "element " + std::to_string(i) + " is not a finite number");
+    }
+    return out;
+  }
+
+  glm::dvec3 vec3(std::string_view field) const {
+    const auto v = numbers<3>(field);
+    return {v[0], v[1], v[2]};
+  }
+
+ private:
+  const Json& object_;
+  std::string item_;
+  const std::string& source_;
+  std::vector<std::string_view> known_;
+};
+
+std::string names_of(const auto& table) {
+  std::string names;
+  for (const auto& info : table) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  return names;
+}
+
+template <class Table, class Parse>
+auto parse_choice(const ObjectReader& reader, std::string_view field, const Table& table, Parse parse) {
+  const std::string name = reader.string(field);
+  const auto value = parse(name);
+  if (!value) reader.fail(field, "unknown value '" + name + "' (expected one of: " + names_of(table) + ")");
+  return *value;
+}
+
+TimingOptions parse_timing(const Json& top, const std::string& source) {
+  const Json& value = top.at("timing");
+  TimingOptions timing;
+  const auto mode_from_string = [&](const std::string& name, const std::string& item) {
+    const auto mode = parse_timing_mode(name);
+    if (!mode)
+      throw InputError(located_message(source, item, "unknown value '" + name +
+                                                         "' (expected one of: " + names_of(kTimingModes) + ")"));
+    return *mode;
+  };
+  if (value.is_string()) {
+    timing.mode = mode_from_string(value.get<std::string>(), "timing");
+    return timing;
+  }
+  const ObjectReader reader(value, "timing", source, {"mode", "ease_in", "ease_out"});
+  if (!reader.has("mode")) reader.fail("mode", "missing (keys or constant-speed)");
+  timing.mode = mode_from_string(reader.string("mode"), "timing.mode");
+  timing.ease_in = reader.number_or("ease_in", 0.0);
+  timing.ease_out = reader.number_or("ease_out", 0.0);
+  if (timing.ease_in < 0.0) reader.fail("ease_in", "must be >= 0 seconds");
+  if (timing.ease_out < 0.0) reader.fail("ease_out", "must be >= 0 seconds");
+  return timing;
+}
+
+Quat parse_rotation(const ObjectReader& reader, std::vector<std::string>& warnings,
+                    const std::string& source, const std::string& item) {
+  const auto xyzw = reader.numbers<4>("rotation");
+  const Quat q = quat_from_xyzw(xyzw[0], xyzw[1], xyzw[2], xyzw[3]);
+  const double norm = std::sqrt(glm::dot(q, q));
+  if (!(norm > 1e-12)) reader.fail("rotation", "zero quaternion is not a rotation");
+  if (std::abs(norm - 1.0) > kUnitTolerance)
+    warnings.push_back(located_message(source, item + ".rotation",
+                                       "quaternion has length " + format_double(norm) + "; normalised"));
+  return q / norm;
+}
+
+PathKeyframe parse_keyframe(const Json& value, std::size_t index, const CameraPath& path,
+                            std::vector<std::string>& warnings) {
+  const std::string item = "keyframes[" + std::to_string(index) + "]";
+  const ObjectReader reader(value, item, path.source,
+                            {"time", "position", "rotation", "look_at", "up", "roll", "vfov", "name"});
+  PathKeyframe keyframe;
+  if (!reader.has("time")) reader.fail("time", "missing");
+  if (!reader.has("position")) reader.fail("position", "missing");
+  keyframe.key.time = reader.number("time");
+  keyframe.key.position = reader.vec3("position");
+  if (reader.has("name")) keyframe.name = reader.string("name");
+
+  const bool has_rotation = reader.has("rotation");
+  const bool has_look_at = reader.has("look_at");
+  if (has_rotation && has_look_at) reader.fail("", "give either rotation or look_at, not both");
+  if (!has_rotation && !has_look_at) reader.fail("", "needs an orientation: rotation [x, y, z, w] or look_at [x, y, z]");
+  if (has_rotation) {
+    if (reader.has("up")) reader.fail("up", "only used with look_at");
+    if (reader.has("roll")) reader.fail("roll", "only used with look_at");
+    keyframe.key.rotation = parse_rotation(reader, warnings, path.source, item);
+  } else {
+    const glm::dvec3 target = reader.vec3("look_at");
+    if (reader.has("up")) keyframe.up = reader.vec3("up");
+    keyframe.roll_degrees = reader.number_or("roll", 0.0);
+    if (target == keyframe.key.position) reader.fail("look_at", "equals the position, so there is no view direction");
+    if (!(glm::length(keyframe.up) > 0.0)) reader.fail("up", "must not be the zero vector");
+    const double angle = up_view_angle_degrees(keyframe.key.position, target, keyframe.up);
+    if (angle < kParallelUpDegrees || angle > 180.0 - kParallelUpDegrees)
+      reader.fail("up", "is parallel to the view direction, so the roll is undefined");
+    keyframe.look_at = target;
+    keyframe.key.rotation = look_at_rotation(keyframe.key.position, target, keyframe.up, keyframe.roll_degrees);
+  }
+
+  keyframe.vfov_given = reader.has("vfov");
+  keyframe.key.vfov_degrees = keyframe.vfov_given ? reader.number("vfov") : path.default_vfov;
+  if (keyframe.vfov_given && !(keyframe.key.vfov_degrees > 0.0 && keyframe.key.vfov_degrees < 180.0))
+    reader.fail("vfov", "must be in (0, 180) degrees, got " + format_double(keyframe.key.vfov_degrees));
+  return keyframe;
+}
+
+void check_times(const CameraPath& path) {
+  for (std::size_t i = 1; i < path.keyframes.size(); ++i) {
+    const double previous = path.keyframes[i - 1].key.time;
+    const double time = path.keyframes[i].key.time;
+    if (!(time > previous))
+      throw InputError(located_message(
+          path.source, "keyframes[" + std::to_string(i) + "].time",
+          "times must increase strictly: " + format_double(time) + " is not after keyframes[" +
+              std::to_string(i - 1) + "].time " + format_double(previous)));
+  }
+}
+
+void check_shot(const CameraPath& path) {
+  const CameraTrack track(track_keys(path), path.track);
+  const double duration = track.end_time() - track.begin_time();
+  if (path.timing.ease_in + path.timing.ease_out > duration)
+    throw InputError(located_message(path.source, "timing",
+                                     "ease_in + ease_out (" + format_double(path.timing.ease_in + path.timing.ease_out) +
+                                         " s) is longer than the shot (" + format_double(duration) + " s)"));
+  if (path.timing.mode == TimingMode::constant_speed && !(ArcLengthTable(track.position_segments()).total_length() > 0.0))
+    throw InputError(located_message(path.source, "timing",
+                                     "constant-speed needs a path of non-zero length (all positions are equal)"));
+}
+
+}  // namespace
+
+CameraPath parse_path_text(std::string_view json_text, const std::string& source) {
+  Json top;
+  try {
+    top = Json::parse(json_text);
+  } catch (const Json::parse_error& e) {
+    std::string what = e.what();
+    if (const auto end = what.find("] "); what.rfind("[json.exception", 0) == 0 && end != std::string::npos)
+      what = what.substr(end + 2);
+    throw InputError(located_message(source, "", "invalid JSON: " + what));
+  } catch (const Json::out_of_range& e) {
+    // nlohmann reports numbers beyond double range here, without a position.
+    std::string what = e.what();
+    if (const auto end = what.find("] "); end != std::string::npos) what = what.substr(end + 2);
+    throw InputError(located_message(source, "", "invalid JSON: " + what + " (numbers must be finite)"));
+  }
+
+  CameraPath path;
+  path.source = source;
+  const ObjectReader reader(top, "", source,
+                            {"$schema", "description", "fps", "resolution", "ends", "timing", "vfov", "period",
+                             "rotation_tangents", "aperture_radius", "focus_distance", "keyframes"});
+  path.fps = reader.number_or("fps", path.fps);
+  if (!(path.fps > 0.0 && path.fps <= 1000.0)) reader.fail("fps", "must be in (0, 1000], got " + format_double(path.fps));
+  if (reader.has("resolution")) {
+    const auto size = reader.numbers<2>("resolution");
+    for (const double extent : size)
+      if (!(extent >= 1.0 && extent <= 65536.0 && extent == std::floor(extent)))
+        reader.fail("resolution", "expected [width, height] as whole numbers in 1..65536");
+    path.width = static_cast<int>(size[0]);
+    path.height = static_cast<int>(size[1]);
+  }
+  if (reader.has("ends")) path.track.ends = parse_choice(reader, "ends", kEndConditions, parse_end_condition);
+  if (reader.has("rotation_tangents"))
+    path.track.rotation_tangents = parse_choice(reader, "rotation_tangents", kRotationTangents, parse_rotation_tangents);
+  if (reader.has("timing")) path.timing = parse_timing(top, source);
+  path.default_vfov = reader.number_or("vfov", path.default_vfov);
+  if (!(path.default_vfov > 0.0 && path.default_vfov < 180.0))
+    reader.fail("vfov", "must be in (0, 180) degrees, got " + format_double(path.default_vfov));
+  path.aperture_radius = reader.number_or("aperture_radius", 0.0);
+  if (path.aperture_radius < 0.0) reader.fail("aperture_radius", "must be >= 0 metres");
+  path.focus_distance = reader.number_or("focus_distance", 0.0);
+  if (path.aperture_radius > 0.0 && !(path.focus_distance > 0.0))
+    reader.fail("focus_distance", "must be > 0 metres when aperture_radius is set");
+
+  if (!reader.has("keyframes")) reader.fail("keyframes", "missing");
+  const Json& keys = reader.at("keyframes");
+  if (!keys.is_array()) reader.fail("keyframes", std::string("expected an array, got ") + type_name(keys));
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    path.keyframes.push_back(parse_keyframe(keys[i], i, path, path.warnings));
+  const int needed = min_key_count(path.track.ends);
+  if (static_cast<int>(path.keyframes.size()) < needed)
+    reader.fail("keyframes", "ends '" + std::string(to_string(path.track.ends)) + "' needs at least " +
+                                 std::to_string(needed) + " keyframes, got " + std::to_string(path.keyframes.size()));
+  check_times(path);
+
+  const bool loop = path.track.ends == EndCondition::loop;
+  if (loop) {
+    if (!reader.has("period")) reader.fail("period", "missing: ends 'loop' needs the loop's duration in seconds");
+    path.track.period = reader.number("period");
+    const double span = path.keyframes.back().key.time - path.keyframes.front().key.time;
+    if (!(path.track.period > span))
+      reader.fail("period", "must be longer than the keyframes' time span (" + format_double(span) + " s), got " +
+                                format_double(path.track.period));
+  } else if (reader.has("period")) {
+    reader.fail("period", "only used with ends 'loop'");
+  }
+  check_shot(path);
+  return path;
+}
+
+CameraPath load_path_file(const std::filesystem::path& file) {
+  std::ifstream stream(file, std::ios::binary);
+  if (!stream) throw InputError(located_message(file.string(), "", "cannot open path file"));
+  std::ostringstream text;
+  text << stream.rdbuf();
+  if (stream.bad()) throw InputError(located_message(file.string(), "", "cannot read path file"));
+  return parse_path_text(text.str(), file.string());
+}
+
+std::vector<CameraKey> track_keys(const CameraPath& path) {
+  std::vector<CameraKey> keys;
+  keys.reserve(path.keyframes.size());
+  for (const PathKeyframe& keyframe : path.keyframes) keys.push_back(keyframe.key);
+  return keys;
+}
+
+}  // namespace camanim

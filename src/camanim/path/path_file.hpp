@@ -1,0 +1,50 @@
+// Camera path files (paths/*.json, format in docs/path-format.md): reading and
+// validating them, and turning the keyframes into a CameraTrack's keys.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "camanim/anim/camera_track.hpp"
+#include "camanim/anim/timing.hpp"
+
+namespace camanim {
+
+// One keyframe as written, with how its orientation was given (for lint and previews).
+struct PathKeyframe {
+  CameraKey key;                      // resolved: rotation from look_at when given
+  std::optional<glm::dvec3> look_at;  // target, when the key uses look_at
+  glm::dvec3 up{0.0, 1.0, 0.0};
+  double roll_degrees = 0.0;
+  bool vfov_given = false;
+  std::string name;
+};
+
+struct CameraPath {
+  std::string source;  // file name used in messages
+  double fps = 24.0;
+  int width = 1280;
+  int height = 720;
+  double default_vfov = 45.0;
+  TrackOptions track;
+  TimingOptions timing;
+  double aperture_radius = 0.0;  // thin-lens radius in metres; 0 = pinhole
+  double focus_distance = 0.0;   // metres; required when aperture_radius > 0
+  std::vector<PathKeyframe> keyframes;
+  std::vector<std::string> warnings;  // e.g. normalised quaternions
+};
+
+// Reads and validates a path file. Throws InputError with a one-line
+// "file: item: problem" message for every invalid input.
+CameraPath load_path_file(const std::filesystem::path& file);
+
+// Same, from text; `source` names the input in messages.
+CameraPath parse_path_text(std::string_view json_text, const std::string& source);
+
+// The keys in track order, ready for CameraTrack.
+std::vector<CameraKey> track_keys(const CameraPath& path);
+
+}  // namespace camanim

@@ -1,0 +1,1 @@
+target_sources(camanim_core PRIVATE shot.cpp sample_export.cpp lint.cpp)

@@ -1,0 +1,40 @@
+#include "camanim/sequence/shot.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace camanim {
+
+int count_frames(double duration, double fps, bool open_end) {
+  const double frames = duration * fps;
+  const double slack = 1e-9 * std::max(1.0, frames);
+  if (open_end) return std::max(1, static_cast<int>(std::ceil(frames - slack)));
+  return static_cast<int>(std::floor(frames + slack)) + 1;
+}
+
+Shot::Shot(const CameraPath& path, std::optional<double> fps_override)
+    : fps_(fps_override.value_or(path.fps)),
+      track_(std::make_unique<CameraTrack>(track_keys(path), path.track)),
+      clock_(std::make_unique<ShotClock>(*track_, path.timing)) {
+  if (!(fps_ > 0.0)) throw std::invalid_argument("fps must be positive");
+  frame_count_ = count_frames(clock_->duration(), fps_, track_->closed());
+}
+
+double Shot::frame_time(int frame) const { return track_->begin_time() + frame / fps_; }
+
+PathSample Shot::sample_at_time(double time) const {
+  const double shot_time = time - track_->begin_time();
+  PathSample sample;
+  sample.time = time;
+  sample.pose = track_->pose_at(clock_->track_time(shot_time));
+  sample.speed = clock_->speed(shot_time);
+  return sample;
+}
+
+PathSample Shot::sample(int frame) const {
+  PathSample result = sample_at_time(frame_time(frame));
+  result.frame = frame;
+  return result;
+}
+
+}  // namespace camanim

@@ -1,0 +1,60 @@
+# The camanim program as a user runs it: exit codes, messages and outputs.
+set(cli_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(run_cli ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+
+# cli_test(NAME CODE [STDERR re] [STDOUT re] [EXPECTED file] [ONE_LINE] ARGS ...)
+function(cli_test name code)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "ONE_LINE" "STDERR;STDOUT;EXPECTED" "ARGS")
+  # Arguments travel as one "|"-separated string: add_test would split a ";" list.
+  list(JOIN arg_ARGS "|" joined_args)
+  set(defines -DPROGRAM=$<TARGET_FILE:camanim> "-DARGS=${joined_args}" -DEXPECT_CODE=${code}
+              -DWORKING_DIRECTORY=${PROJECT_SOURCE_DIR})
+  if(arg_STDERR)
+    list(APPEND defines "-DSTDERR_REGEX=${arg_STDERR}")
+  endif()
+  if(arg_STDOUT)
+    list(APPEND defines "-DSTDOUT_REGEX=${arg_STDOUT}")
+  endif()
+  if(arg_EXPECTED)
+    list(APPEND defines -DEXPECTED_STDOUT=${arg_EXPECTED})
+  endif()
+  if(arg_ONE_LINE)
+    list(APPEND defines -DONE_LINE_ERROR=1)
+  endif()
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defines} -P ${run_cli})
+endfunction()
+
+cli_test(help 0 STDOUT "sample" ARGS --help)
+cli_test(version 0 STDOUT "camanim [0-9]" ARGS --version)
+cli_test(no_command 2 STDERR "camanim: " ARGS)
+cli_test(unknown_option 2 STDERR "see --help" ARGS sample paths/orbit.json --bogus)
+cli_test(sample_help 0 STDOUT "--format" ARGS sample --help)
+cli_test(lint_help 0 STDOUT "Exit codes" ARGS lint --help)
+
+# Golden exports of a committed example path (regenerate with the command in the message).
+cli_test(sample_jsonl 0 EXPECTED ${cli_data}/example.sample.jsonl ARGS sample tests/cli/data/example.json)
+cli_test(sample_csv 0 EXPECTED ${cli_data}/example.sample.csv ARGS sample tests/cli/data/example.json --format csv --fps 5)
+cli_test(sample_bad_format 2 STDERR "format" ARGS sample tests/cli/data/example.json --format xml)
+cli_test(sample_bad_fps 2 STDERR "fps" ARGS sample tests/cli/data/example.json --fps -3)
+
+# Bad input: one line naming the file and the item, exit code 2.
+cli_test(sample_missing_file 2 ONE_LINE STDERR "no_such.json: cannot open" ARGS sample tests/cli/data/no_such.json)
+cli_test(sample_bad_vfov 2 ONE_LINE STDERR "bad_vfov.json: keyframes\\[1\\].vfov: must be in \\(0, 180\\)"
+         ARGS sample tests/cli/data/bad_vfov.json)
+cli_test(sample_typo 2 ONE_LINE STDERR "typo.json: keyframes\\[0\\]: unknown field 'postion' \\(did you mean 'position'\\?\\)"
+         ARGS sample tests/cli/data/typo.json)
+cli_test(warning_normalised 0 STDERR "warning: .*keyframes\\[1\\].rotation: quaternion has length 2; normalised"
+         ARGS sample tests/cli/data/unnormalised.json)
+
+# Lint: 0 clean, 1 findings.
+cli_test(lint_clean 0 STDOUT "ok" ARGS lint paths/orbit.json)
+cli_test(lint_findings 1 STDOUT "keyframes\\[0\\]->keyframes\\[1\\]: orientation turns 150.0 degrees"
+         ARGS lint tests/cli/data/sharp_turn.json)
+cli_test(lint_bad_input 2 ONE_LINE STDERR "typo.json" ARGS lint tests/cli/data/typo.json)
+
+# Every example path in paths/ is valid and lint-clean.
+file(GLOB example_paths CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/paths/*.json)
+foreach(example ${example_paths})
+  get_filename_component(example_name ${example} NAME_WE)
+  cli_test(lint_paths_${example_name} 0 STDOUT "ok" ARGS lint ${example})
+endforeach()
