@@ -10,6 +10,7 @@ target_compile_definitions(camanim_tests PRIVATE
 
 add_subdirectory(anim)
 add_subdirectory(path)
+add_subdirectory(sequence)
 if(CAMANIM_RENDERING)
   add_subdirectory(scene)
   add_subdirectory(render)

@@ -15,6 +15,7 @@ void add_sample_command(CLI::App& app, CommandAction& action);
 void add_lint_command(CLI::App& app, CommandAction& action);
 #if CAMANIM_RENDERING
 void add_info_command(CLI::App& app, CommandAction& action);
+void add_render_command(CLI::App& app, CommandAction& action);
 
 #endif
 

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   camanim::app::add_lint_command(app, action);
 #if CAMANIM_RENDERING
   camanim::app::add_info_command(app, action);
+  camanim::app::add_render_command(app, action);
 
 #endif
 

@@ -1,0 +1,508 @@
+// Frame writing with OpenImageIO: the display transform and quantisation are
+// done here (so rounding is ours, not a plugin's), OIIO only encodes.
+#include "camanim/image/frame_output.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <system_error>
+#include <utility>
+
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "camanim/base/errors.hpp"
+#include "camanim/base/text.hpp"
+
+namespace camanim {
+namespace fs = std::filesystem;
+
+std::string_view to_string(ToneMap tone_map) {
+  for (const ToneMapInfo& info : kToneMaps)
+    if (info.value == tone_map) return info.name;
+  return "?";
+}
+
+std::optional<ToneMap> parse_tone_map(std::string_view name) {
+  for (const ToneMapInfo& info : kToneMaps)
+    if (info.name == name) return info.value;
+  return std::nullopt;
+}
+
+namespace {
+
+std::string lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return text;
+}
+
+std::string_view format_name(FrameFormat format) {
+  switch (format) {
+    case FrameFormat::png: return "png";
+    case FrameFormat::jpeg: return "jpg";
+    case FrameFormat::tiff: return "tif";
+    case FrameFormat::exr: return "exr";
+  }
+  return "?";
+}
+
+// First line of a library message, or `fallback` when there is none.
+std::string first_line(const std::string& text, const char* fallback) {
+  const std::size_t begin = text.find_first_not_of(" \t\r\n");
+  if (begin == std::string::npos) return fallback;
+  const std::size_t end = text.find_first_of("\r\n", begin);
+  return text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+}
+
+[[noreturn]] void output_failed(const fs::path& file, const std::string& problem) {
+  throw OutputError(located_message(file.string(), "", problem));
+}
+
+// ---------------------------------------------------------------- metadata
+
+std::string format_vector(const double* values, std::size_t count) {
+  std::string text = "[";
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i > 0) text += ", ";
+    text += format_double(values[i]);
+  }
+  return text + "]";
+}
+
+std::string transform_summary(FrameFormat format, const OutputSettings& settings, int bits) {
+  std::string text = "exposure_ev=" + format_double(settings.exposure_ev);
+  if (format == FrameFormat::exr) return text + " linear bits=" + std::to_string(bits);
+  return text + " tone_map=" + std::string(to_string(settings.tone_map)) + " oetf=srgb bits=" +
+         std::to_string(bits);
+}
+
+// The header entries, in the order docs/output.md lists them.
+std::vector<std::pair<std::string, std::string>> metadata_entries(const FrameMetadata& metadata,
+                                                                  std::string transform) {
+  return {
+      {"camanim:frame", std::to_string(metadata.frame)},
+      {"camanim:time", format_double(metadata.time)},
+      {"camanim:position", format_vector(metadata.position.data(), 3)},
+      {"camanim:rotation", format_vector(metadata.rotation_xyzw.data(), 4)},
+      {"camanim:vfov", format_double(metadata.vfov_degrees)},
+      {"camanim:fingerprint", metadata.fingerprint},
+      {"camanim:settings", metadata.settings},
+      {"camanim:transform", std::move(transform)},
+      {"camanim:version", CAMANIM_VERSION},
+  };
+}
+
+// TIFF and JPEG drop unknown attributes, so there the entries go into
+// ImageDescription as "key=value" lines, with '\' and newlines escaped.
+std::string encode_description(const std::vector<std::pair<std::string, std::string>>& entries) {
+  std::string text;
+  for (const auto& [key, value] : entries) {
+    text += key + "=";
+    for (const char c : value) {
+      if (c == '\\') text += "\\\\";
+      else if (c == '\n') text += "\\n";
+      else text += c;
+    }
+    text += '\n';
+  }
+  return text;
+}
+
+void decode_description(std::string_view text, std::map<std::string, std::string>& out) {
+  while (!text.empty()) {
+    const std::size_t newline = text.find('\n');
+    const std::string_view line = text.substr(0, newline);
+    text = newline == std::string_view::npos ? std::string_view{} : text.substr(newline + 1);
+    const std::size_t equals = line.find('=');
+    if (equals == std::string_view::npos || line.substr(0, 8) != "camanim:") continue;
+    std::string value;
+    for (std::size_t i = equals + 1; i < line.size(); ++i) {
+      if (line[i] == '\\' && i + 1 < line.size()) {
+        ++i;
+        value += line[i] == 'n' ? '\n' : line[i];
+      } else {
+        value += line[i];
+      }
+    }
+    out.emplace(std::string(line.substr(0, equals)), std::move(value));
+  }
+}
+
+void add_metadata(OIIO::ImageSpec& spec, FrameFormat format,
+                  const std::vector<std::pair<std::string, std::string>>& entries) {
+  spec.attribute("Software", "camanim " CAMANIM_VERSION);
+  if (format == FrameFormat::png || format == FrameFormat::exr) {
+    // PNG keeps string attributes as tEXt chunks, EXR as string attributes.
+    for (const auto& [key, value] : entries) spec.attribute(key, value);
+  } else {
+    spec.attribute("ImageDescription", encode_description(entries));
+  }
+}
+
+// ------------------------------------------------------------ temporaries
+
+// Files written under temporary names; the destructor deletes every temporary
+// not yet renamed, so any exception leaves no partial file behind.
+class PendingFiles {
+ public:
+  PendingFiles() = default;
+  PendingFiles(const PendingFiles&) = delete;
+  PendingFiles& operator=(const PendingFiles&) = delete;
+  ~PendingFiles() {
+    for (const Entry& entry : entries_) {
+      std::error_code ignored;
+      if (!entry.renamed) fs::remove(entry.temporary, ignored);
+    }
+  }
+
+  // A fresh temporary next to `target`, with the target's extension last
+  // because OIIO picks the writer by extension: .frame_0001.tmp-<pid>-<n>.png
+  fs::path add(const fs::path& target) {
+    static std::atomic<unsigned> counter{0};
+    // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "." + string.
+    std::string name = ".";
+    name += target.stem().string();
+    name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    name += target.extension().string();
+    entries_.push_back({target, target.parent_path() / name, false});
+    return entries_.back().temporary;
+  }
+
+  // Renames every temporary over its target, in the order they were added.
+  void commit() {
+    for (Entry& entry : entries_) {
+      std::error_code error;
+      fs::rename(entry.temporary, entry.target, error);
+      if (error) output_failed(entry.target, "cannot replace the file: " + error.message());
+      entry.renamed = true;
+    }
+  }
+
+ private:
+  struct Entry {
+    fs::path target;
+    fs::path temporary;
+    bool renamed;
+  };
+  std::vector<Entry> entries_;
+};
+
+// Writes one image with OIIO; `data` holds spec.nchannels values of
+// `data_type` per pixel, interleaved. Messages name `target`, not the temporary.
+void write_image_file(const fs::path& temporary, const fs::path& target, const OIIO::ImageSpec& spec,
+                      OIIO::TypeDesc data_type, const void* data) {
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(temporary.string());
+  if (!out) output_failed(target, first_line(OIIO::geterror(), "no writer for this format"));
+  if (!out->open(temporary.string(), spec)) {
+    output_failed(target, first_line(out->geterror(), "cannot create the file"));
+  }
+  if (!out->write_image(data_type, data)) {
+    const std::string reason = first_line(out->geterror(), "cannot write the pixels");
+    out->close();
+    output_failed(target, reason);
+  }
+  if (!out->close() || out->has_error()) {
+    output_failed(target, first_line(out->geterror(), "cannot finish the file"));
+  }
+  // A full disk may only show when the data is flushed; check the size exists.
+  std::error_code error;
+  const auto size = fs::file_size(temporary, error);
+  if (error || size == 0) output_failed(target, "the file was not written completely");
+}
+
+// --------------------------------------------------------------- pixels
+
+// Zeroes non-finite values in place and counts them; depth keeps +inf (misses).
+std::size_t sanitise(std::vector<float>& values, bool allow_positive_infinity) {
+  std::size_t count = 0;
+  for (float& v : values) {
+    if (std::isfinite(v) || (allow_positive_infinity && v == INFINITY)) continue;
+    v = 0.0f;
+    ++count;
+  }
+  return count;
+}
+
+void check_size(const std::vector<float>& values, std::size_t pixels, std::size_t per_pixel, const char* name,
+                bool optional) {
+  if (optional && values.empty()) return;
+  if (values.size() != pixels * per_pixel) {
+    throw InternalError(std::string("write_frame: ") + name + " has " + std::to_string(values.size()) +
+                        " values, expected " + std::to_string(pixels * per_pixel));
+  }
+}
+
+template <typename Out>
+std::vector<Out> encode_ldr(const std::vector<float>& rgba, std::size_t pixels, int out_channels,
+                            const OutputSettings& settings, bool unassociate) {
+  constexpr float kMax = static_cast<float>((1u << (8 * sizeof(Out))) - 1u);
+  std::vector<Out> out(pixels * static_cast<std::size_t>(out_channels));
+  for (std::size_t p = 0; p < pixels; ++p) {
+    const float* in = &rgba[4 * p];
+    const float alpha = std::clamp(in[3], 0.0f, 1.0f);
+    // PNG/TIFF alpha is unassociated: divide coverage back out of the colour.
+    const float scale = unassociate && alpha > 0.0f ? 1.0f / alpha : 1.0f;
+    Out* o = &out[p * static_cast<std::size_t>(out_channels)];
+    for (int c = 0; c < 3; ++c) {
+      const float v = display_encode(in[c] * scale, settings.tone_map, settings.exposure_ev);
+      o[c] = static_cast<Out>(std::lround(v * kMax));
+    }
+    if (out_channels == 4) o[3] = static_cast<Out>(std::lround(alpha * kMax));
+  }
+  return out;
+}
+
+struct ExrLayer {
+  const char* aov_name;  // file name part for a separate AOV file
+  const std::vector<float>* values;
+  std::vector<std::string> channels;
+  bool full_float;  // depth stays 32-bit even in half files: half has 11 bits of mantissa
+};
+
+// Writes `layers` interleaved into one EXR; colour_format is HALF or FLOAT.
+void write_exr(const fs::path& temporary, const fs::path& target, int width, int height,
+               const std::vector<ExrLayer>& layers, OIIO::TypeDesc colour_format,
+               const std::vector<std::pair<std::string, std::string>>& entries) {
+  int channel_count = 0;
+  for (const ExrLayer& layer : layers) channel_count += static_cast<int>(layer.channels.size());
+  OIIO::ImageSpec spec(width, height, channel_count, colour_format);
+  spec.channelnames.clear();
+  spec.channelformats.clear();
+  spec.alpha_channel = -1;
+  spec.z_channel = -1;
+  for (const ExrLayer& layer : layers) {
+    for (const std::string& name : layer.channels) {
+      if (name == "A") spec.alpha_channel = static_cast<int>(spec.channelnames.size());
+      if (name == "Z") spec.z_channel = static_cast<int>(spec.channelnames.size());
+      spec.channelnames.push_back(name);
+      spec.channelformats.push_back(layer.full_float ? OIIO::TypeDesc(OIIO::TypeDesc::FLOAT) : colour_format);
+    }
+  }
+  spec.attribute("oiio:ColorSpace", "Linear");
+  spec.attribute("compression", "zip");
+  add_metadata(spec, FrameFormat::exr, entries);
+
+  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  std::vector<float> interleaved(pixels * static_cast<std::size_t>(channel_count));
+  std::size_t offset = 0;
+  for (const ExrLayer& layer : layers) {
+    const std::size_t n = layer.channels.size();
+    for (std::size_t p = 0; p < pixels; ++p)
+      for (std::size_t c = 0; c < n; ++c)
+        interleaved[p * static_cast<std::size_t>(channel_count) + offset + c] = (*layer.values)[p * n + c];
+    offset += n;
+  }
+  write_image_file(temporary, target, spec, OIIO::TypeDesc::FLOAT, interleaved.data());
+}
+
+void create_parent_directory(const fs::path& file) {
+  const fs::path directory = file.parent_path();
+  if (directory.empty()) return;
+  std::error_code error;
+  fs::create_directories(directory, error);
+  if (error || !fs::is_directory(directory)) {
+    throw OutputError(located_message(directory.string(), "",
+                                      "cannot create the directory: " +
+                                          (error ? error.message() : std::string("not a directory"))));
+  }
+}
+
+}  // namespace
+
+// ------------------------------------------------------------ public
+
+FrameFormat frame_format(const fs::path& file) {
+  const std::string extension = lower(file.extension().string());
+  if (extension == ".png") return FrameFormat::png;
+  if (extension == ".jpg" || extension == ".jpeg") return FrameFormat::jpeg;
+  if (extension == ".tif" || extension == ".tiff") return FrameFormat::tiff;
+  if (extension == ".exr") return FrameFormat::exr;
+  throw InputError(located_message(file.string(), "",
+                                   "unknown image format '" + file.extension().string() +
+                                       "' (use .png, .exr, .jpg, .jpeg, .tif or .tiff)"));
+}
+
+void validate_output_settings(const fs::path& file, const OutputSettings& settings) {
+  const FrameFormat format = frame_format(file);
+  const int bits = settings.bits;
+  bool ok = bits == 0;
+  const char* allowed = "";
+  switch (format) {
+    case FrameFormat::png:
+    case FrameFormat::tiff:
+      ok = ok || bits == 8 || bits == 16;
+      allowed = "8 or 16";
+      break;
+    case FrameFormat::jpeg:
+      ok = ok || bits == 8;
+      allowed = "8";
+      break;
+    case FrameFormat::exr:
+      ok = ok || bits == 16 || bits == 32;
+      allowed = "16 (half) or 32 (float)";
+      break;
+  }
+  if (!ok) {
+    throw InputError(located_message(file.string(), "bits",
+                                     std::string(format_name(format)) + " takes " + allowed + " bits, not " +
+                                         std::to_string(bits)));
+  }
+  if (!std::isfinite(settings.exposure_ev)) {
+    throw InputError(located_message(file.string(), "exposure", "must be a finite number of stops"));
+  }
+}
+
+fs::path aov_path(const fs::path& frame_file, std::string_view aov) {
+  fs::path result = frame_file;
+  result.replace_extension();
+  std::string suffix(1, '.');
+  suffix += aov;
+  suffix += ".exr";
+  result += suffix;
+  return result;
+}
+
+float tone_map_value(float exposed, ToneMap tone_map) {
+  const float x = exposed > 0.0f ? exposed : 0.0f;  // also maps NaN to 0
+  switch (tone_map) {
+    case ToneMap::none: return std::min(x, 1.0f);
+    case ToneMap::aces: {
+      // Narkowicz, "ACES Filmic Tone Mapping Curve" (2015), a rational fit of
+      // the ACES RRT + sRGB ODT; applied as published, without his 0.6 pre-scale.
+      if (std::isinf(x)) return 1.0f;  // the curve tends to 2.51 / 2.43 > 1
+      const float mapped = (x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f);
+      return std::clamp(mapped, 0.0f, 1.0f);
+    }
+    case ToneMap::reinhard: return std::isinf(x) ? 1.0f : x / (1.0f + x);
+  }
+  return 0.0f;
+}
+
+float srgb_oetf(float display_linear) {
+  const float y = std::clamp(display_linear, 0.0f, 1.0f);
+  return y <= 0.0031308f ? 12.92f * y : 1.055f * std::pow(y, 1.0f / 2.4f) - 0.055f;
+}
+
+float display_encode(float linear, ToneMap tone_map, double exposure_ev) {
+  const auto exposed = static_cast<float>(static_cast<double>(linear) * std::exp2(exposure_ev));
+  return srgb_oetf(tone_map_value(exposed, tone_map));
+}
+
+WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const OutputSettings& settings,
+                        const FrameMetadata& metadata) {
+  validate_output_settings(file, settings);
+  const FrameFormat format = frame_format(file);
+  if (buffer.width <= 0 || buffer.height <= 0) {
+    throw InternalError("write_frame: empty frame " + std::to_string(buffer.width) + "x" +
+                        std::to_string(buffer.height));
+  }
+  const std::size_t pixels = static_cast<std::size_t>(buffer.width) * static_cast<std::size_t>(buffer.height);
+  check_size(buffer.rgba, pixels, 4, "rgba", false);
+  check_size(buffer.depth, pixels, 1, "depth", true);
+  check_size(buffer.normal, pixels, 3, "normal", true);
+  check_size(buffer.albedo, pixels, 3, "albedo", true);
+
+  WriteReport report;
+  std::vector<float> rgba = buffer.rgba;
+  report.nonfinite_values = sanitise(rgba, false);
+  std::vector<float> depth = buffer.depth, normal = buffer.normal, albedo = buffer.albedo;
+  report.nonfinite_aov_values = sanitise(depth, true) + sanitise(normal, false) + sanitise(albedo, false);
+
+  const int bits = settings.bits != 0 ? settings.bits : (format == FrameFormat::exr ? 16 : 8);
+  const auto entries = metadata_entries(metadata, transform_summary(format, settings, bits));
+
+  create_parent_directory(file);
+  PendingFiles pending;
+
+  const std::vector<ExrLayer> aovs = [&] {
+    std::vector<ExrLayer> layers;
+    if (!depth.empty()) layers.push_back({"depth", &depth, {"Z"}, true});
+    if (!normal.empty()) layers.push_back({"normal", &normal, {"N.X", "N.Y", "N.Z"}, false});
+    if (!albedo.empty()) layers.push_back({"albedo", &albedo, {"albedo.R", "albedo.G", "albedo.B"}, false});
+    return layers;
+  }();
+
+  if (format == FrameFormat::exr) {
+    const OIIO::TypeDesc colour_format = bits == 32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF;
+    const auto gain = static_cast<float>(std::exp2(settings.exposure_ev));
+    std::vector<float> colour;
+    colour.reserve(pixels * (settings.write_alpha ? 4 : 3));
+    for (std::size_t p = 0; p < pixels; ++p) {
+      for (int c = 0; c < 3; ++c) colour.push_back(rgba[4 * p + static_cast<std::size_t>(c)] * gain);
+      if (settings.write_alpha) colour.push_back(rgba[4 * p + 3]);
+    }
+    std::vector<ExrLayer> layers;
+    layers.push_back({"", &colour,
+                      settings.write_alpha ? std::vector<std::string>{"R", "G", "B", "A"}
+                                           : std::vector<std::string>{"R", "G", "B"},
+                      false});
+    layers.insert(layers.end(), aovs.begin(), aovs.end());
+    write_exr(pending.add(file), file, buffer.width, buffer.height, layers, colour_format, entries);
+    pending.commit();
+    report.files.push_back(file);
+    return report;
+  }
+
+  // png / jpg / tif: AOVs go to their own EXR files, written (and renamed) first.
+  for (const ExrLayer& layer : aovs) {
+    const fs::path target = aov_path(file, layer.aov_name);
+    write_exr(pending.add(target), target, buffer.width, buffer.height, {layer}, OIIO::TypeDesc::HALF, entries);
+    report.files.push_back(target);
+  }
+
+  const bool alpha = settings.write_alpha && format != FrameFormat::jpeg;
+  const int channels = alpha ? 4 : 3;
+  const OIIO::TypeDesc pixel_type = bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+  OIIO::ImageSpec spec(buffer.width, buffer.height, channels, pixel_type);
+  spec.alpha_channel = alpha ? 3 : -1;
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  if (alpha) spec.attribute("oiio:UnassociatedAlpha", 1);  // already divided; OIIO must not divide again
+  if (format == FrameFormat::jpeg) spec.attribute("Compression", "jpeg:95");
+  if (format == FrameFormat::tiff) spec.attribute("compression", "zip");
+  add_metadata(spec, format, entries);
+
+  const fs::path temporary = pending.add(file);
+  if (bits == 16) {
+    const auto pixels16 = encode_ldr<std::uint16_t>(rgba, pixels, channels, settings, alpha);
+    write_image_file(temporary, file, spec, pixel_type, pixels16.data());
+  } else {
+    const auto pixels8 = encode_ldr<std::uint8_t>(rgba, pixels, channels, settings, alpha);
+    write_image_file(temporary, file, spec, pixel_type, pixels8.data());
+  }
+  pending.commit();
+  report.files.push_back(file);
+  return report;
+}
+
+std::map<std::string, std::string> read_frame_metadata(const fs::path& file) {
+  std::map<std::string, std::string> result;
+  std::error_code error;
+  if (!fs::is_regular_file(file, error)) return result;
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(file.string());
+  if (!in) {
+    OIIO::geterror();  // clear OIIO's per-thread message
+    return result;
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  for (const OIIO::ParamValue& param : spec.extra_attribs) {
+    const std::string name = param.name().string();
+    if (param.type() != OIIO::TypeDesc::STRING) continue;
+    if (name.rfind("camanim:", 0) == 0 || name == "Software") result.emplace(name, param.get_string());
+  }
+  const std::string description = spec.get_string_attribute("ImageDescription");
+  decode_description(description, result);
+  in->close();
+  return result;
+}
+
+std::optional<std::string> read_frame_fingerprint(const fs::path& file) {
+  const auto metadata = read_frame_metadata(file);
+  const auto found = metadata.find("camanim:fingerprint");
+  if (found == metadata.end() || found->second.empty()) return std::nullopt;
+  return found->second;
+}
+
+}  // namespace camanim

@@ -1,0 +1,126 @@
+// Writing rendered frames: linear scene-referred buffers to PNG, JPEG, TIFF
+// (exposure, tone map, sRGB) or OpenEXR (linear), atomically, with metadata.
+//
+// The display transform for 8/16-bit outputs, per colour channel (docs/output.md):
+//   1. exposure   x = max(0, c * 2^exposure_ev)
+//   2. tone map   none: min(x, 1); aces: Narkowicz 2015,
+//                 (x (2.51 x + 0.03)) / (x (2.43 x + 0.59) + 0.14) clamped to [0, 1];
+//                 reinhard: x / (1 + x)
+//   3. sRGB OETF  12.92 y for y <= 0.0031308, else 1.055 y^(1/2.4) - 0.055
+//   4. quantise   round(v * (2^bits - 1))
+// Alpha is coverage and is quantised linearly. EXR gets step 1 only (raw
+// scene-referred values scaled by the exposure), no tone map, no OETF.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace camanim {
+
+// One rendered frame, row 0 at the top, pixels left to right.
+// rgba is associated ("premultiplied") alpha: a pixel half covered by a surface
+// of colour c over nothing holds (c/2, 0.5), as a box-filtered renderer with a
+// black transparent background produces. EXR stores it as is (EXR's
+// convention); PNG and TIFF store unassociated colour (rgb / alpha), as PNG
+// requires; JPEG and outputs without alpha show the frame over black.
+struct FrameBuffer {
+  int width = 0, height = 0;
+  std::vector<float> rgba;    // 4 floats per pixel: linear RGB + alpha (coverage)
+  std::vector<float> depth;   // optional AOV, 1 float/pixel: camera-ray distance in metres, +inf for misses
+  std::vector<float> normal;  // optional AOV, 3 floats/pixel: world-space shading normal
+  std::vector<float> albedo;  // optional AOV, 3 floats/pixel: linear base colour
+};
+
+enum class ToneMap { none, aces, reinhard };
+
+struct ToneMapInfo {
+  ToneMap value;
+  std::string_view name;
+  std::string_view help;
+};
+
+inline constexpr std::array<ToneMapInfo, 3> kToneMaps{{
+    {ToneMap::none, "none", "clamp to [0, 1]: exact for values already in display range"},
+    {ToneMap::aces, "aces", "Narkowicz's fitted ACES filmic curve (the default): soft highlights, more contrast"},
+    {ToneMap::reinhard, "reinhard", "x / (1 + x) per channel: gentle, never clips, flattens contrast"},
+}};
+
+std::string_view to_string(ToneMap tone_map);
+std::optional<ToneMap> parse_tone_map(std::string_view name);
+
+struct OutputSettings {
+  ToneMap tone_map = ToneMap::aces;  // 8/16-bit outputs only; EXR is never tone mapped
+  double exposure_ev = 0.0;          // colour is multiplied by 2^exposure_ev (all formats)
+  // 0 = the format's default: 8 for png/jpg/tif, 16 (half) for exr.
+  // png and tif also allow 16; exr allows 32 (float); jpg only 8.
+  int bits = 0;
+  bool write_alpha = true;  // ignored by jpg, which has no alpha
+};
+
+// Stored in the image header (keys listed in docs/output.md).
+struct FrameMetadata {
+  int frame = 0;                                   // shot frame number, from 0
+  double time = 0.0;                               // shot time, seconds
+  std::array<double, 3> position{};                // camera position, world space, metres
+  std::array<double, 4> rotation_xyzw{0, 0, 0, 1};  // camera-to-world quaternion
+  double vfov_degrees = 0.0;
+  std::string fingerprint;  // Hasher::hex() of the inputs, for --skip-existing
+  std::string settings;     // free-text summary of the render settings
+};
+
+enum class FrameFormat { png, jpeg, tiff, exr };
+
+// The format for a file name's extension (case-insensitive): .png, .jpg/.jpeg,
+// .tif/.tiff, .exr. Throws InputError naming the file for anything else.
+FrameFormat frame_format(const std::filesystem::path& file);
+
+// Checks `settings.bits` against the file's format. Throws InputError naming
+// the file (unknown extension, unsupported bit depth). write_frame() calls it
+// too; the CLI can call it before rendering anything.
+void validate_output_settings(const std::filesystem::path& file, const OutputSettings& settings);
+
+// Where an LDR frame's AOV goes: frame_0001.png + "depth" -> frame_0001.depth.exr.
+std::filesystem::path aov_path(const std::filesystem::path& frame_file, std::string_view aov);
+
+// The display transform of one colour channel, steps 1-3 of the header comment
+// for an unassociated linear value; the result is in [0, 1]. NaN gives 0.
+float display_encode(float linear, ToneMap tone_map, double exposure_ev);
+float tone_map_value(float exposed, ToneMap tone_map);  // step 2 only
+float srgb_oetf(float display_linear);                  // step 3 only
+
+struct WriteReport {
+  std::size_t nonfinite_values = 0;      // NaN/inf values in rgba, written as 0
+  std::size_t nonfinite_aov_values = 0;  // NaN/inf in normal/albedo, NaN/-inf in depth, written as 0
+  std::vector<std::filesystem::path> files;  // every file written, the frame last
+};
+
+// Writes `buffer` to `file` in the format of its extension, with `metadata`
+// in the header. AOVs present in the buffer become extra channels of an EXR
+// frame (Z; N.X N.Y N.Z; albedo.R albedo.G albedo.B) or, for png/jpg/tif,
+// separate EXR files named by aov_path() ("depth", "normal", "albedo").
+// Missing parent directories are created. Every file is first written to a
+// hidden temporary in the target's directory and renamed over the target only
+// when complete (AOV files first, the frame last), so a failure never leaves a
+// partial file and an existing frame implies its AOVs are complete.
+// Throws InputError for an unknown extension or unsupported bits, OutputError
+// ("file: problem") when a directory or file cannot be written, and
+// InternalError when buffer sizes disagree with width x height.
+WriteReport write_frame(const std::filesystem::path& file, const FrameBuffer& buffer,
+                        const OutputSettings& settings, const FrameMetadata& metadata);
+
+// The camanim:* header entries of a frame written by write_frame() (plus
+// "Software"), all as text; empty when the file is missing or unreadable.
+std::map<std::string, std::string> read_frame_metadata(const std::filesystem::path& file);
+
+// The camanim:fingerprint of a frame; nullopt if the file is missing,
+// unreadable or has no fingerprint. Never throws for a bad file.
+std::optional<std::string> read_frame_fingerprint(const std::filesystem::path& file);
+
+}  // namespace camanim

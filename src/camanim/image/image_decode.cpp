@@ -1,0 +1,153 @@
+// Texture decoding with OpenImageIO, entirely in memory (Filesystem::IOMemReader).
+#include "camanim/image/image_decode.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include "camanim/base/errors.hpp"
+
+namespace camanim {
+namespace {
+
+// Encoded files larger than this are refused before reading them (1 GiB).
+constexpr std::uintmax_t kMaxEncodedBytes = std::uintmax_t{1} << 30;
+
+bool starts_with(std::span<const std::uint8_t> bytes, std::string_view magic,
+                 std::size_t at = 0) {
+  if (bytes.size() < at + magic.size()) return false;
+  return std::memcmp(bytes.data() + at, magic.data(), magic.size()) == 0;
+}
+
+// OIIO picks its reader from the file name's extension and only then tries
+// the others, so name the in-memory file after its signature.
+std::string_view extension_for(std::span<const std::uint8_t> bytes) {
+  if (starts_with(bytes, "\x89PNG")) return "png";
+  if (starts_with(bytes, "\xFF\xD8\xFF")) return "jpg";
+  if (starts_with(bytes, "RIFF") && starts_with(bytes, "WEBP", 8)) return "webp";
+  if (starts_with(bytes, "GIF8")) return "gif";
+  if (starts_with(bytes, "BM")) return "bmp";
+  if (starts_with(bytes, "II*") || starts_with(bytes, "MM\0*")) return "tif";
+  if (starts_with(bytes, "\x76\x2F\x31\x01")) return "exr";
+  if (starts_with(bytes, "#?")) return "hdr";
+  if (starts_with(bytes, "DDS ")) return "dds";
+  if (starts_with(bytes, "8BPS")) return "psd";
+  return "png";
+}
+
+// First non-empty line of a library message, without trailing blanks.
+std::string first_line(const std::string& text) {
+  std::size_t begin = text.find_first_not_of(" \t\r\n");
+  if (begin == std::string::npos) return {};
+  std::size_t end = text.find_first_of("\r\n", begin);
+  std::string line = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+  while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.pop_back();
+  return line;
+}
+
+[[noreturn]] void fail(const std::string& name, const std::string& problem) {
+  throw InputError(located_message(name, "", problem));
+}
+
+std::string oiio_reason(const std::string& text, const char* fallback) {
+  std::string line = first_line(text);
+  return line.empty() ? std::string(fallback) : line;
+}
+
+TextureImage decode_with_oiio(std::span<const std::uint8_t> encoded, const std::string& name) {
+  if (encoded.empty()) fail(name, "image data is empty");
+
+  OIIO::Filesystem::IOMemReader reader(encoded.data(), encoded.size());
+  OIIO::ImageSpec config;
+  // glTF colour textures are unassociated (straight) alpha; OIIO would otherwise
+  // premultiply PNG and TGA colour by alpha on read.
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  // OIIO 2.4's readers take the proxy from this hint (the open() argument alone
+  // is not passed on to every reader).
+  OIIO::Filesystem::IOProxy* proxy = &reader;
+  config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  // A name that cannot exist on disk, so a reader without in-memory support
+  // fails instead of opening some unrelated file.
+  const std::string memory_name =
+      std::string("/nonexistent/camanim-in-memory-image.") + std::string(extension_for(encoded));
+  auto input = OIIO::ImageInput::open(memory_name, &config, &reader);
+  if (!input) {
+    fail(name, "cannot decode image: " + oiio_reason(OIIO::geterror(), "unknown or unsupported format"));
+  }
+
+  const OIIO::ImageSpec& spec = input->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
+    fail(name, "image has no pixels");
+  }
+  if (spec.depth > 1) fail(name, "volume images are not supported as textures");
+  const std::uint64_t texels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
+  if (texels > kMaxTextureTexels) {
+    fail(name, "image is " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                   " texels, more than the limit of " + std::to_string(kMaxTextureTexels));
+  }
+
+  const int channels = std::min(spec.nchannels, 4);
+  std::vector<std::uint8_t> pixels(texels * std::size_t(channels));
+  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data())) {
+    fail(name, "cannot decode image: " + oiio_reason(input->geterror(), "read failed"));
+  }
+  input->close();
+
+  TextureImage image;
+  image.width = spec.width;
+  image.height = spec.height;
+  image.name = name;
+  image.rgba.resize(texels * 4);
+  for (std::size_t i = 0; i < texels; ++i) {
+    const std::uint8_t* in = &pixels[i * std::size_t(channels)];
+    std::uint8_t* out = &image.rgba[i * 4];
+    switch (channels) {
+      case 1: out[0] = out[1] = out[2] = in[0]; out[3] = 255; break;
+      case 2: out[0] = out[1] = out[2] = in[0]; out[3] = in[1]; break;
+      case 3: out[0] = in[0]; out[1] = in[1]; out[2] = in[2]; out[3] = 255; break;
+      default: std::memcpy(out, in, 4); break;
+    }
+  }
+  return image;
+}
+
+}  // namespace
+
+TextureImage decode_texture(std::span<const std::uint8_t> encoded,
+                            const std::string& name_for_messages) {
+  try {
+    return decode_with_oiio(encoded, name_for_messages);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    // OIIO's readers may throw on malformed data (e.g. from fmt or a codec).
+    fail(name_for_messages, "cannot decode image: " + oiio_reason(e.what(), "decoder failed"));
+  }
+}
+
+TextureImage read_texture_file(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) fail(name, "not a readable file");
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) fail(name, "cannot read file: " + ec.message());
+  if (size > kMaxEncodedBytes) fail(name, "file is larger than 1 GiB");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) fail(name, "cannot open file");
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (!in && !bytes.empty()) fail(name, "cannot read file");
+  return decode_texture(bytes, name);
+}
+
+}  // namespace camanim

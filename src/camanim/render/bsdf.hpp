@@ -1,0 +1,42 @@
+// The glTF 2.0 metallic-roughness BRDF (specification, appendix B): Lambert
+// diffuse and a GGX microfacet specular lobe with the height-correlated Smith
+// visibility, mixed by a Schlick Fresnel term with F0 = mix(0.04, base, metallic).
+// Directions are in the local shading frame (+Z = shading normal) and point away
+// from the surface.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace camanim::render {
+
+struct GltfBsdf {
+  glm::vec3 base_color{1.0f};
+  float metallic = 0.0f;
+  float roughness = 1.0f;
+
+  float alpha() const;  // GGX alpha = roughness^2, clamped away from 0
+  // f(wo, wi) * cos(theta_i), i.e. the integrand's BSDF part.
+  glm::vec3 eval_cos(const glm::vec3& wo, const glm::vec3& wi) const;
+  // Solid-angle density with which sample() picks wi.
+  float pdf(const glm::vec3& wo, const glm::vec3& wi) const;
+
+  struct Sample {
+    glm::vec3 wi{0.0f};
+    glm::vec3 weight{0.0f};  // eval_cos / pdf
+    float pdf = 0.0f;
+  };
+  // u_lobe picks diffuse or specular; u2 samples within the lobe (GGX visible normals).
+  Sample sample(const glm::vec3& wo, float u_lobe, glm::vec2 u2) const;
+
+ private:
+  float specular_probability(const glm::vec3& wo) const;
+};
+
+// GGX normal distribution D(h) for alpha, h in the local frame.
+float ggx_distribution(float cos_h, float alpha);
+// Smith G1 for GGX.
+float ggx_g1(const glm::vec3& w, float alpha);
+// Visible-normal sample of GGX (Heitz 2018) for view direction wo (z > 0).
+glm::vec3 sample_ggx_visible_normal(const glm::vec3& wo, float alpha, glm::vec2 u);
+
+}  // namespace camanim::render

@@ -1,0 +1,208 @@
+#include "camanim/render/integrators.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "camanim/render/bsdf.hpp"
+#include "camanim/render/renderer.hpp"
+#include "camanim/render/surface.hpp"
+
+namespace camanim::render {
+
+namespace {
+
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+float max_component(const glm::vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
+
+GltfBsdf bsdf_of(const SurfacePoint& surface) {
+  return {surface.base_color, surface.metallic, surface.roughness};
+}
+
+// Shadow-ray test towards a light sample; true when nothing blocks it.
+bool visible(const RenderScene& scene, const glm::vec3& origin, const LightSample& light, std::uint64_t& rays) {
+  ++rays;
+  const float tfar = std::isinf(light.distance) ? kInfinity : light.distance * (1.0f - 1e-4f);
+  return !scene.tracer().occluded(origin, light.direction, 0.0f, tfar);
+}
+
+// Direct light from every punctual light (delta lights: no MIS needed).
+glm::vec3 punctual_light(const RenderScene& scene, const SurfacePoint& surface, const GltfBsdf& bsdf,
+                         const Frame& frame, const glm::vec3& wo, const glm::vec3& origin, std::uint64_t& rays) {
+  glm::vec3 sum(0.0f);
+  for (const PunctualLight& light : scene.lights().punctual()) {
+    const LightSample sample = scene.lights().sample_punctual(light, surface.position);
+    if (max_component(sample.contribution) <= 0.0f) continue;
+    if (glm::dot(sample.direction, surface.geometric_normal) <= 0.0f) continue;
+    const glm::vec3 f = bsdf.eval_cos(wo, frame.to_local(sample.direction));
+    if (max_component(f) <= 0.0f) continue;
+    if (visible(scene, origin, sample, rays)) sum += f * sample.contribution;
+  }
+  return sum;
+}
+
+}  // namespace
+
+glm::vec3 offset_origin(const glm::vec3& point, const glm::vec3& normal) {
+  const float magnitude = std::max({1.0f, std::abs(point.x), std::abs(point.y), std::abs(point.z)});
+  return point + normal * (2e-4f * magnitude);
+}
+
+RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& settings, const CameraRay& camera_ray,
+                             Pcg32& rng, std::uint64_t& rays) {
+  RadianceResult result;
+  glm::vec3 throughput(1.0f);
+  glm::vec3 origin = camera_ray.origin;
+  glm::vec3 direction = camera_ray.direction;
+  float previous_bsdf_pdf = 0.0f;
+  glm::vec3 previous_point = origin;
+  const LightSet& lights = scene.lights();
+  const Environment& environment = scene.environment();
+
+  // Clamps indirect contributions when asked, like Cycles' "clamp indirect".
+  const auto add = [&](const glm::vec3& contribution, int bounce) {
+    glm::vec3 value = contribution;
+    if (bounce > 0 && settings.clamp_indirect > 0.0f) {
+      const float peak = max_component(value);
+      if (peak > settings.clamp_indirect) value *= settings.clamp_indirect / peak;
+    }
+    result.radiance += value;
+  };
+
+  for (int bounce = 0;; ++bounce) {
+    TraceHit hit;
+    ++rays;
+    if (!scene.tracer().intersect(origin, direction, 0.0f, kInfinity, hit)) {
+      const glm::vec3 sky = environment.radiance(direction);
+      const float weight = bounce == 0 ? 1.0f : power_heuristic(previous_bsdf_pdf, environment.pdf(direction));
+      add(throughput * sky * weight, bounce);
+      break;
+    }
+    if (bounce == 0) result.hit = true;
+    const SurfacePoint surface = resolve_surface(scene.geometry(), hit, direction);
+
+    if (max_component(surface.emission) > 0.0f) {
+      float weight = 1.0f;
+      if (bounce > 0) {
+        const float light_pdf = lights.emissive_pdf(hit.target, hit.triangle, previous_point, surface.position,
+                                                    surface.geometric_normal);
+        weight = power_heuristic(previous_bsdf_pdf, light_pdf);
+      }
+      add(throughput * surface.emission * weight, bounce);
+    }
+    if (bounce >= settings.max_bounces) break;
+
+    const GltfBsdf bsdf = bsdf_of(surface);
+    const Frame frame = Frame::from_normal(surface.shading_normal);
+    const glm::vec3 wo = frame.to_local(-direction);
+    const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
+
+    add(throughput * punctual_light(scene, surface, bsdf, frame, wo, point, rays), bounce);
+
+    if (lights.has_emissive()) {
+      const float u_select = rng.next_float();
+      const LightSample sample = lights.sample_emissive(surface.position, u_select, rng.next_2d());
+      if (sample.pdf > 0.0f && glm::dot(sample.direction, surface.geometric_normal) > 0.0f) {
+        const glm::vec3 wi = frame.to_local(sample.direction);
+        const glm::vec3 f = bsdf.eval_cos(wo, wi);
+        if (max_component(f) > 0.0f && visible(scene, point, sample, rays))
+          add(throughput * f * sample.contribution * power_heuristic(sample.pdf, bsdf.pdf(wo, wi)), bounce);
+      }
+    }
+
+    const Environment::Sample sky = environment.sample(rng.next_2d());
+    if (sky.pdf > 0.0f && glm::dot(sky.direction, surface.geometric_normal) > 0.0f) {
+      const glm::vec3 wi = frame.to_local(sky.direction);
+      const glm::vec3 f = bsdf.eval_cos(wo, wi);
+      if (max_component(f) > 0.0f && max_component(sky.radiance) > 0.0f) {
+        ++rays;
+        if (!scene.tracer().occluded(point, sky.direction, 0.0f, kInfinity))
+          add(throughput * f * sky.radiance / sky.pdf * power_heuristic(sky.pdf, bsdf.pdf(wo, wi)), bounce);
+      }
+    }
+
+    const float u_lobe = rng.next_float();
+    const GltfBsdf::Sample scattered = bsdf.sample(wo, u_lobe, rng.next_2d());
+    if (!(scattered.pdf > 0.0f)) break;
+    const glm::vec3 next_direction = frame.to_world(scattered.wi);
+    if (glm::dot(next_direction, surface.geometric_normal) <= 0.0f) break;  // below the true surface
+    throughput *= scattered.weight;
+    previous_bsdf_pdf = scattered.pdf;
+    previous_point = surface.position;
+
+    if (bounce >= 2) {  // Russian roulette, keeping the estimate unbiased
+      const float survive = std::min(0.95f, max_component(throughput));
+      if (rng.next_float() >= survive) break;
+      throughput /= survive;
+    }
+    origin = point;
+    direction = glm::normalize(next_direction);
+  }
+  return result;
+}
+
+RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
+                                Pcg32& rng, std::uint64_t& rays) {
+  RadianceResult result;
+  TraceHit hit;
+  ++rays;
+  if (!scene.tracer().intersect(ray.origin, ray.direction, 0.0f, kInfinity, hit)) {
+    result.radiance = scene.environment().radiance(ray.direction);
+    return result;
+  }
+  result.hit = true;
+  const SurfacePoint surface = resolve_surface(scene.geometry(), hit, ray.direction);
+  const GltfBsdf bsdf = bsdf_of(surface);
+  const Frame frame = Frame::from_normal(surface.shading_normal);
+  const glm::vec3 wo = frame.to_local(-ray.direction);
+  const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
+  result.radiance = surface.emission + punctual_light(scene, surface, bsdf, frame, wo, point, rays);
+
+  // Ambient: the sky's cosine-weighted mean, darkened by one ambient-occlusion ray.
+  float ambient_visibility = surface.occlusion;
+  const float reach = settings.ao_distance > 0.0f ? settings.ao_distance : 0.1f * scene.diagonal();
+  const glm::vec3 ao_direction = frame.to_world(sample_cosine_hemisphere(rng.next_2d()));
+  if (glm::dot(ao_direction, surface.geometric_normal) > 0.0f) {
+    ++rays;
+    if (scene.tracer().occluded(point, ao_direction, 0.0f, reach)) ambient_visibility *= 0.15f;
+  }
+  const glm::vec3 diffuse = surface.base_color * (1.0f - surface.metallic) + 0.25f * surface.metallic * surface.base_color;
+  result.radiance += diffuse * scene.environment().ambient_up() * ambient_visibility;
+  // Emissive triangles light the preview through one light sample as well.
+  if (scene.lights().has_emissive()) {
+    const float u_select = rng.next_float();
+    const LightSample sample = scene.lights().sample_emissive(surface.position, u_select, rng.next_2d());
+    if (sample.pdf > 0.0f && glm::dot(sample.direction, surface.geometric_normal) > 0.0f) {
+      const glm::vec3 f = bsdf.eval_cos(wo, frame.to_local(sample.direction));
+      if (max_component(f) > 0.0f && visible(scene, point, sample, rays)) result.radiance += f * sample.contribution;
+    }
+  }
+  return result;
+}
+
+RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
+                           Pcg32& rng, std::uint64_t& rays) {
+  RadianceResult result;
+  TraceHit hit;
+  ++rays;
+  if (!scene.tracer().intersect(ray.origin, ray.direction, 0.0f, kInfinity, hit)) {
+    result.radiance = glm::vec3(1.0f);
+    return result;
+  }
+  result.hit = true;
+  const SurfacePoint surface = resolve_surface(scene.geometry(), hit, ray.direction);
+  const Frame frame = Frame::from_normal(surface.shading_normal);
+  const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
+  const float reach = settings.ao_distance > 0.0f ? settings.ao_distance : 0.1f * scene.diagonal();
+  const glm::vec3 direction = frame.to_world(sample_cosine_hemisphere(rng.next_2d()));
+  float visibility = 0.0f;
+  if (glm::dot(direction, surface.geometric_normal) > 0.0f) {
+    ++rays;
+    visibility = scene.tracer().occluded(point, direction, 0.0f, reach) ? 0.0f : 1.0f;
+  }
+  result.radiance = glm::vec3(visibility);
+  return result;
+}
+
+}  // namespace camanim::render

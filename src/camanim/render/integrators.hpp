@@ -1,0 +1,38 @@
+// Radiance estimators for one camera ray: preview, path and ao. Each takes its
+// random numbers from the sample's own generator and counts the rays it traces.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "camanim/render/sampling.hpp"
+
+namespace camanim {
+class RenderScene;
+struct RenderSettings;
+}  // namespace camanim
+
+namespace camanim::render {
+
+struct CameraRay {
+  glm::vec3 origin;
+  glm::vec3 direction;  // unit
+};
+
+struct RadianceResult {
+  glm::vec3 radiance{0.0f};
+  bool hit = false;  // the camera ray hit geometry (alpha coverage)
+};
+
+RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
+                             Pcg32& rng, std::uint64_t& rays);
+RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
+                                Pcg32& rng, std::uint64_t& rays);
+RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
+                           Pcg32& rng, std::uint64_t& rays);
+
+// Offsets a ray origin off a surface along its geometric normal, scaled to the coordinates' magnitude.
+glm::vec3 offset_origin(const glm::vec3& point, const glm::vec3& normal);
+
+}  // namespace camanim::render

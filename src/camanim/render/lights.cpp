@@ -1,0 +1,162 @@
+#include "camanim/render/lights.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "camanim/render/sampling.hpp"
+#include "camanim/render/surface.hpp"
+
+namespace camanim::render {
+
+std::uint64_t LightSet::key(const HitTarget& target, std::uint32_t triangle) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(target.instance)) << 40) ^
+         (static_cast<std::uint64_t>(static_cast<std::uint32_t>(target.primitive)) << 32) ^ triangle;
+}
+
+LightSet::LightSet(const SceneGeometry& geometry, const RenderSettings& settings) : geometry_(&geometry) {
+  const Scene& scene = geometry.scene();
+  punctual_ = scene.lights;
+  std::vector<float> power;
+  for (std::size_t i = 0; i < geometry.instances().size(); ++i) {
+    const InstanceShading& instance = geometry.instances()[i];
+    const Mesh& mesh = scene.meshes[static_cast<std::size_t>(instance.mesh)];
+    for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+      const MeshPrimitive& primitive = mesh.primitives[p];
+      const Material& material = geometry.material_of(primitive);
+      const glm::vec3 emission = material.emissive_factor * material.emissive_strength;
+      if (luminance(emission) <= 0.0f) continue;
+      for (std::uint32_t t = 0; t < primitive.triangle_count(); ++t) {
+        EmissiveTriangle triangle;
+        const auto corner = [&](int k) {
+          const glm::vec3 object = primitive.positions[primitive.indices[3 * t + static_cast<std::uint32_t>(k)]];
+          return glm::vec3(instance.world_from_object * glm::vec4(object, 1.0f));
+        };
+        triangle.p0 = corner(0);
+        triangle.p1 = corner(1);
+        triangle.p2 = corner(2);
+        const glm::vec3 object_normal = glm::cross(primitive.positions[primitive.indices[3 * t + 1]] - primitive.positions[primitive.indices[3 * t]],
+                                                   primitive.positions[primitive.indices[3 * t + 2]] - primitive.positions[primitive.indices[3 * t]]);
+        const glm::vec3 world_normal = instance.normal_from_object * object_normal;
+        triangle.area = 0.5f * glm::length(glm::cross(triangle.p1 - triangle.p0, triangle.p2 - triangle.p0));
+        if (!(triangle.area > 0.0f) || glm::length(world_normal) <= 0.0f) continue;
+        triangle.normal = glm::normalize(world_normal);
+        triangle.emission = emission;
+        triangle.double_sided = material.double_sided;
+        triangle.target = {static_cast<int>(i), static_cast<int>(p)};
+        triangle.triangle = t;
+        emissive_index_[key({static_cast<int>(i), static_cast<int>(p)}, t)] = static_cast<std::uint32_t>(emissive_.size());
+        emissive_.push_back(triangle);
+        power.push_back(triangle.area * luminance(emission) * (triangle.double_sided ? 2.0f : 1.0f));
+      }
+    }
+  }
+  emissive_cdf_.assign(power.size() + 1, 0.0f);
+  double total = 0.0;
+  for (std::size_t i = 0; i < power.size(); ++i) {
+    total += power[i];
+    emissive_cdf_[i + 1] = static_cast<float>(total);
+  }
+  for (float& value : emissive_cdf_) value = total > 0.0 ? static_cast<float>(value / total) : 0.0f;
+  if (!emissive_cdf_.empty()) emissive_cdf_.back() = 1.0f;
+
+  has_own_lights_ = !punctual_.empty() || !emissive_.empty();
+  if (!has_own_lights_ && settings.default_sun) {
+    PunctualLight sun;
+    sun.name = "camanim default sun";
+    sun.type = LightType::directional;
+    sun.color = glm::vec3(1.0f, 0.96f, 0.9f);
+    sun.intensity = settings.sun_illuminance;
+    sun.direction = glm::normalize(glm::dvec3(settings.sun_direction));
+    punctual_.push_back(sun);
+  }
+}
+
+LightSample LightSet::sample_punctual(const PunctualLight& light, const glm::vec3& point) const {
+  LightSample sample;
+  const glm::vec3 color = light.color * light.intensity;
+  if (light.type == LightType::directional) {
+    sample.direction = -glm::vec3(light.direction);
+    sample.distance = std::numeric_limits<float>::infinity();
+    sample.contribution = color;  // lux: irradiance on a surface facing the light
+    return sample;
+  }
+  const glm::vec3 to_light = glm::vec3(light.position) - point;
+  const float distance2 = glm::dot(to_light, to_light);
+  if (!(distance2 > 0.0f)) return sample;
+  const float distance = std::sqrt(distance2);
+  sample.direction = to_light / distance;
+  sample.distance = distance;
+  float falloff = 1.0f / distance2;  // candela: inverse-square law
+  if (light.range > 0.0f) {
+    // glTF's recommended smooth window so that the light reaches exactly zero at its range.
+    const float ratio = distance / light.range;
+    const float window = std::clamp(1.0f - ratio * ratio * ratio * ratio, 0.0f, 1.0f);
+    falloff *= window * window;
+  }
+  if (light.type == LightType::spot) {
+    const float cos_outer = std::cos(light.outer_cone_angle);
+    const float cos_inner = std::cos(light.inner_cone_angle);
+    const float scale = 1.0f / std::max(0.001f, cos_inner - cos_outer);
+    const float cd = glm::dot(glm::vec3(light.direction), -sample.direction);
+    const float attenuation = std::clamp(cd * scale - cos_outer * scale, 0.0f, 1.0f);
+    falloff *= attenuation * attenuation;
+  }
+  sample.contribution = color * falloff;
+  return sample;
+}
+
+LightSample LightSet::sample_emissive(const glm::vec3& point, float u_select, glm::vec2 u_point) const {
+  LightSample sample;
+  if (emissive_.empty()) return sample;
+  const auto it = std::upper_bound(emissive_cdf_.begin() + 1, emissive_cdf_.end(), u_select);
+  const std::size_t index = std::min(static_cast<std::size_t>(it - emissive_cdf_.begin()) - 1, emissive_.size() - 1);
+  const float pmf = emissive_cdf_[index + 1] - emissive_cdf_[index];
+  if (!(pmf > 0.0f)) return sample;
+  const EmissiveTriangle& triangle = emissive_[index];
+  const glm::vec2 b = sample_triangle(u_point);
+  const glm::vec3 light_point = (1.0f - b.x - b.y) * triangle.p0 + b.x * triangle.p1 + b.y * triangle.p2;
+  const glm::vec3 to_light = light_point - point;
+  const float distance2 = glm::dot(to_light, to_light);
+  if (!(distance2 > 0.0f)) return sample;
+  const float distance = std::sqrt(distance2);
+  sample.direction = to_light / distance;
+  sample.distance = distance;
+  const float cos_light = -glm::dot(triangle.normal, sample.direction);
+  if (cos_light <= 0.0f && !triangle.double_sided) return sample;
+  const float abs_cos = std::abs(cos_light);
+  if (abs_cos < 1e-6f) return sample;
+  sample.pdf = pmf / triangle.area * distance2 / abs_cos;
+  sample.contribution = emission_at(triangle, b) / sample.pdf;
+  return sample;
+}
+
+glm::vec3 LightSet::emission_at(const EmissiveTriangle& triangle, glm::vec2 barycentric) const {
+  const Material& material = geometry_->material(triangle.target);
+  if (!material.emissive_texture.present()) return triangle.emission;
+  const MeshPrimitive& primitive = geometry_->primitive(triangle.target);
+  const auto uv = [&](const std::vector<glm::vec2>& uvs) {
+    if (uvs.empty()) return glm::vec2(0.0f);
+    const std::size_t base = static_cast<std::size_t>(triangle.triangle) * 3;
+    return (1.0f - barycentric.x - barycentric.y) * uvs[primitive.indices[base]] +
+           barycentric.x * uvs[primitive.indices[base + 1]] + barycentric.y * uvs[primitive.indices[base + 2]];
+  };
+  const glm::vec4 texel = sample_texture(geometry_->scene(), material.emissive_texture, uv(primitive.texcoords0),
+                                         uv(primitive.texcoords1), true);
+  return triangle.emission * glm::vec3(texel);
+}
+
+float LightSet::emissive_pdf(const HitTarget& target, std::uint32_t triangle, const glm::vec3& point,
+                             const glm::vec3& light_point, const glm::vec3& light_normal) const {
+  const auto it = emissive_index_.find(key(target, triangle));
+  if (it == emissive_index_.end()) return 0.0f;
+  const std::size_t index = it->second;
+  const float pmf = emissive_cdf_[index + 1] - emissive_cdf_[index];
+  const glm::vec3 to_light = light_point - point;
+  const float distance2 = glm::dot(to_light, to_light);
+  const float abs_cos = std::abs(glm::dot(light_normal, to_light)) / std::sqrt(distance2);
+  if (abs_cos < 1e-6f) return 0.0f;
+  return pmf / emissive_[index].area * distance2 / abs_cos;
+}
+
+}  // namespace camanim::render

@@ -1,0 +1,65 @@
+// The scene's lights in world space: KHR_lights_punctual (plus a default sun
+// when the scene has no light at all) and emissive triangles sampled by power.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "camanim/render/render_settings.hpp"
+#include "camanim/render/scene_geometry.hpp"
+
+namespace camanim::render {
+
+// Light arriving at a point from one light: `radiance` already includes the
+// falloff (irradiance-like for delta lights). pdf 0 marks a delta light.
+struct LightSample {
+  glm::vec3 direction{0.0f};  // unit, from the point towards the light
+  float distance = 0.0f;      // to the light (infinity for directional)
+  glm::vec3 contribution{0.0f};  // delta: intensity * falloff; area: emitted radiance / pdf
+  float pdf = 0.0f;              // solid-angle density (area lights), 0 for delta lights
+};
+
+struct EmissiveTriangle {
+  glm::vec3 p0, p1, p2;      // world space
+  glm::vec3 normal;          // unit, front side
+  glm::vec3 emission;        // emissive_factor * strength (texture evaluated at hits only)
+  float area = 0.0f;
+  bool double_sided = false;
+  HitTarget target;            // where it lives, for its emissive texture
+  std::uint32_t triangle = 0;
+};
+
+class LightSet {
+ public:
+  LightSet(const SceneGeometry& geometry, const RenderSettings& settings);
+
+  const SceneGeometry& geometry() const { return *geometry_; }
+  const std::vector<PunctualLight>& punctual() const { return punctual_; }
+  bool has_emissive() const { return !emissive_.empty(); }
+  bool has_own_lights() const { return has_own_lights_; }
+
+  // Light from a punctual light at `point` (no visibility test).
+  LightSample sample_punctual(const PunctualLight& light, const glm::vec3& point) const;
+  // One emissive triangle chosen by power, a uniform point on it.
+  LightSample sample_emissive(const glm::vec3& point, float u_select, glm::vec2 u_point) const;
+  // Density of sample_emissive() for the direction to a hit on triangle `triangle`
+  // of (instance, primitive); 0 when it is not an emitter.
+  float emissive_pdf(const HitTarget& target, std::uint32_t triangle, const glm::vec3& point,
+                     const glm::vec3& light_point, const glm::vec3& light_normal) const;
+
+ private:
+  const SceneGeometry* geometry_;
+  std::vector<PunctualLight> punctual_;
+  std::vector<EmissiveTriangle> emissive_;
+  std::vector<float> emissive_cdf_;  // size + 1, normalised
+  std::unordered_map<std::uint64_t, std::uint32_t> emissive_index_;  // (instance, primitive, triangle) -> index
+  bool has_own_lights_ = false;
+
+  static std::uint64_t key(const HitTarget& target, std::uint32_t triangle);
+  glm::vec3 emission_at(const EmissiveTriangle& triangle, glm::vec2 barycentric) const;
+};
+
+}  // namespace camanim::render

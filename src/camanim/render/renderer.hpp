@@ -1,0 +1,71 @@
+// Rendering frames: the scene is prepared once (BVH, lights, environment) and
+// each frame is rendered from a FrameCamera into a linear FrameBuffer.
+// Pixels depend only on (seed, frame, pixel, sample), never on thread count.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "camanim/camera/frame_camera.hpp"
+#include "camanim/image/frame_output.hpp"
+#include "camanim/render/environment.hpp"
+#include "camanim/render/lights.hpp"
+#include "camanim/render/ray_tracer.hpp"
+#include "camanim/render/render_settings.hpp"
+#include "camanim/render/scene_geometry.hpp"
+
+namespace camanim {
+
+// Everything built once per run and shared by all frames (read-only while rendering).
+class RenderScene {
+ public:
+  // Throws InternalError when the BVH cannot be built.
+  RenderScene(const Scene& scene, const RenderSettings& settings, FloatImage environment_map = {});
+  RenderScene(const RenderScene&) = delete;
+  RenderScene& operator=(const RenderScene&) = delete;
+
+  const Scene& scene() const { return *scene_; }
+  const render::SceneGeometry& geometry() const { return geometry_; }
+  const render::RayTracer& tracer() const { return tracer_; }
+  const render::LightSet& lights() const { return lights_; }
+  const render::Environment& environment() const { return environment_; }
+  float diagonal() const { return diagonal_; }  // of the scene's bounding box, world units
+
+ private:
+  const Scene* scene_;
+  render::SceneGeometry geometry_;
+  render::RayTracer tracer_;
+  render::LightSet lights_;
+  render::Environment environment_;
+  float diagonal_ = 1.0f;
+};
+
+struct FrameStats {
+  double seconds = 0.0;
+  std::uint64_t rays = 0;             // all rays traced: camera, shadow and bounce
+  std::uint64_t nonfinite_samples = 0;  // NaN or infinite samples, zeroed
+};
+
+// Renders one frame; `frame` feeds the random streams. The camera's width and
+// height must match settings.width and settings.height.
+FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
+                         int frame, FrameStats* stats = nullptr);
+
+// Re-renders a single pixel exactly as render_frame() computes it (for debugging).
+glm::vec4 render_pixel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
+                       int frame, int x, int y);
+
+// Limits the worker threads of everything camanim runs in parallel while alive (0 = all cores).
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(int threads);
+  ~ThreadLimit();
+  ThreadLimit(const ThreadLimit&) = delete;
+  ThreadLimit& operator=(const ThreadLimit&) = delete;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace camanim

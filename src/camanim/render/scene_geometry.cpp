@@ -1,0 +1,32 @@
+#include "camanim/render/scene_geometry.hpp"
+
+namespace camanim::render {
+
+SceneGeometry::SceneGeometry(const Scene& scene) : scene_(&scene), instance_count_(scene.meshes.size(), 0) {
+  for (const MeshInstance& instance : scene.instances) ++instance_count_[static_cast<std::size_t>(instance.mesh)];
+  instances_.reserve(scene.instances.size());
+  for (const MeshInstance& instance : scene.instances) {
+    InstanceShading shading;
+    shading.mesh = instance.mesh;
+    shading.world_from_object = glm::mat4(instance.world_from_object);
+    shading.normal_from_object = glm::mat3(glm::transpose(glm::inverse(glm::dmat3(instance.world_from_object))));
+    shading.flattened = !is_shared(instance.mesh);
+    instances_.push_back(shading);
+  }
+  default_material_.metallic_factor = 1.0f;  // glTF's default material: metallic 1, roughness 1
+  default_material_.roughness_factor = 1.0f;
+}
+
+const MeshPrimitive& SceneGeometry::primitive(const HitTarget& target) const {
+  const InstanceShading& instance = instances_[static_cast<std::size_t>(target.instance)];
+  return scene_->meshes[static_cast<std::size_t>(instance.mesh)].primitives[static_cast<std::size_t>(target.primitive)];
+}
+
+const Material& SceneGeometry::material_of(const MeshPrimitive& primitive) const {
+  if (primitive.material < 0) return default_material_;
+  return scene_->materials[static_cast<std::size_t>(primitive.material)];
+}
+
+const Material& SceneGeometry::material(const HitTarget& target) const { return material_of(primitive(target)); }
+
+}  // namespace camanim::render

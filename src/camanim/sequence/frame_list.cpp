@@ -1,0 +1,189 @@
+// Frame lists and output patterns: small hand-written parsers so that every
+// error can quote the item it is about.
+#include "camanim/sequence/frame_list.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <charconv>
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "camanim/base/errors.hpp"
+
+namespace camanim {
+namespace {
+
+std::string_view trim(std::string_view text) {
+  const std::size_t begin = text.find_first_not_of(" \t");
+  if (begin == std::string_view::npos) return {};
+  const std::size_t end = text.find_last_not_of(" \t");
+  return text.substr(begin, end - begin + 1);
+}
+
+[[noreturn]] void frames_error(std::string_view item, const std::string& problem) {
+  throw InputError("--frames: '" + std::string(item) + "': " + problem);
+}
+
+// A non-negative decimal integer, spaces around it allowed.
+int parse_number(std::string_view item, std::string_view text, const char* what) {
+  text = trim(text);
+  if (text.empty()) frames_error(item, std::string("missing ") + what);
+  if (text.front() == '-') {
+    frames_error(item, std::string("negative ") + what + " (frames are numbered from 0)");
+  }
+  if (text.front() == '+') text.remove_prefix(1);
+  int value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec == std::errc::result_out_of_range) frames_error(item, std::string(what) + " too large");
+  if (ec != std::errc() || ptr != end || text.empty()) {
+    frames_error(item, std::string("bad ") + what + " '" + std::string(text) + "'");
+  }
+  return value;
+}
+
+void check_in_shot(int frame, int frame_count) {
+  if (frame < frame_count) return;
+  if (frame_count <= 0) {
+    throw InputError("--frames: frame " + std::to_string(frame) + " is beyond the shot, which has no frames");
+  }
+  throw InputError("--frames: frame " + std::to_string(frame) + " is beyond the shot's last frame " +
+                   std::to_string(frame_count - 1));
+}
+
+void add_item(std::string_view item, int frame_count, std::vector<int>& frames) {
+  std::string_view range = item;
+  std::optional<int> step;
+  if (const std::size_t colon = item.find(':'); colon != std::string_view::npos) {
+    range = item.substr(0, colon);
+    const std::string_view step_text = trim(item.substr(colon + 1));
+    int value = 0;
+    const char* end = step_text.data() + step_text.size();
+    const auto [ptr, ec] = std::from_chars(step_text.data(), end, value);
+    if (step_text.empty() || ec != std::errc() || ptr != end || value <= 0) {
+      frames_error(item, "bad step '" + std::string(step_text) + "' (a positive integer)");
+    }
+    step = value;
+  }
+  // A '-' after the first non-space character separates a range; a leading
+  // one is a minus sign, reported by parse_number.
+  const std::string_view trimmed = trim(range);
+  const std::size_t dash = trimmed.find('-', 1);
+  if (dash == std::string_view::npos) {
+    if (step) frames_error(item, "a step needs a range (A-B:S)");
+    const int frame = parse_number(item, trimmed, "frame");
+    check_in_shot(frame, frame_count);
+    frames.push_back(frame);
+    return;
+  }
+  const int first = parse_number(item, trimmed.substr(0, dash), "range start");
+  const int last = parse_number(item, trimmed.substr(dash + 1), "range end");
+  if (last < first) frames_error(item, "range end before start");
+  check_in_shot(last, frame_count);
+  const int stride = step.value_or(1);
+  // Widened so that first + stride cannot overflow near INT_MAX.
+  for (long long frame = first; frame <= last; frame += stride) frames.push_back(static_cast<int>(frame));
+}
+
+struct Placeholder {
+  std::size_t begin = 0;   // index of the first placeholder character
+  std::size_t length = 0;  // characters replaced
+  int width = 0;           // minimum digits
+};
+
+[[noreturn]] void pattern_error(std::string_view pattern, const std::string& problem) {
+  throw InputError("-o: pattern '" + std::string(pattern) + "' " + problem);
+}
+
+// Finds the one placeholder ("%%" is a literal and skipped).
+Placeholder find_placeholder(std::string_view pattern) {
+  std::optional<Placeholder> found;
+  auto record = [&](Placeholder placeholder) {
+    if (found) pattern_error(pattern, "has more than one frame placeholder");
+    found = placeholder;
+  };
+  for (std::size_t i = 0; i < pattern.size();) {
+    if (pattern[i] == '#') {
+      std::size_t j = i;
+      while (j < pattern.size() && pattern[j] == '#') ++j;
+      record({i, j - i, static_cast<int>(j - i)});
+      i = j;
+    } else if (pattern[i] == '%') {
+      if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+        i += 2;
+        continue;
+      }
+      std::size_t j = i + 1;
+      int width = 0;
+      if (j < pattern.size() && pattern[j] == '0') {
+        ++j;
+        const std::size_t digits = j;
+        while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9') ++j;
+        if (j == digits || j - digits > 2) {
+          pattern_error(pattern, "has an unsupported placeholder (use #### or %04d)");
+        }
+        std::from_chars(pattern.data() + digits, pattern.data() + j, width);
+      }
+      if (j >= pattern.size() || pattern[j] != 'd') {
+        pattern_error(pattern, "has an unsupported placeholder (use #### or %04d)");
+      }
+      record({i, j + 1 - i, width});
+      i = j + 1;
+    } else {
+      ++i;
+    }
+  }
+  if (!found) pattern_error(pattern, "has no frame placeholder (#### or %04d)");
+  return *found;
+}
+
+// Copies text, turning "%%" into '%'.
+void append_literal(std::string& out, std::string_view text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    out += text[i];
+    if (text[i] == '%' && i + 1 < text.size() && text[i + 1] == '%') ++i;
+  }
+}
+
+}  // namespace
+
+std::vector<int> parse_frame_list(std::string_view text, int frame_count) {
+  std::vector<int> frames;
+  const std::string_view whole = trim(text);
+  if (whole.empty() || whole == "all") {
+    for (int frame = 0; frame < frame_count; ++frame) frames.push_back(frame);
+    return frames;
+  }
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = whole.find(',', begin);
+    const std::string_view item =
+        trim(whole.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin));
+    if (item.empty()) throw InputError("--frames: '" + std::string(text) + "': empty item between commas");
+    add_item(item, frame_count, frames);
+    if (comma == std::string_view::npos) break;
+    begin = comma + 1;
+  }
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  return frames;
+}
+
+void validate_frame_pattern(std::string_view pattern) { find_placeholder(pattern); }
+
+std::filesystem::path frame_output_path(std::string_view pattern, int frame) {
+  assert(frame >= 0);
+  const Placeholder placeholder = find_placeholder(pattern);
+  std::string digits = std::to_string(frame);
+  if (digits.size() < static_cast<std::size_t>(placeholder.width)) {
+    digits.insert(0, static_cast<std::size_t>(placeholder.width) - digits.size(), '0');
+  }
+  std::string out;
+  append_literal(out, pattern.substr(0, placeholder.begin));
+  out += digits;
+  append_literal(out, pattern.substr(placeholder.begin + placeholder.length));
+  return std::filesystem::path(out);
+}
+
+}  // namespace camanim

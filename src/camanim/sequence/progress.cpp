@@ -1,0 +1,84 @@
+#include "camanim/sequence/progress.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+namespace camanim {
+namespace {
+
+double steady_seconds() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+std::string mrays_per_second(double rays, double seconds) {
+  const double rate = seconds > 0.0 ? rays / seconds / 1e6 : 0.0;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", rate);
+  return text;
+}
+
+}  // namespace
+
+ProgressReporter::ProgressReporter(int total_frames, std::ostream& out, bool is_terminal, Clock clock)
+    : total_frames_(total_frames),
+      out_(out),
+      is_terminal_(is_terminal),
+      clock_(clock ? std::move(clock) : Clock(steady_seconds)),
+      start_(clock_()) {}
+
+std::string ProgressReporter::format_duration(double seconds) {
+  if (!(seconds > 0.0)) seconds = 0.0;  // also NaN
+  const auto total = static_cast<long long>(std::floor(seconds));
+  const long long hours = total / 3600;
+  const long long minutes = (total / 60) % 60;
+  const long long secs = total % 60;
+  char text[48];
+  if (hours > 0) {
+    std::snprintf(text, sizeof text, "%lld:%02lld:%02lld", hours, minutes, secs);
+  } else {
+    std::snprintf(text, sizeof text, "%lld:%02lld", minutes, secs);
+  }
+  return text;
+}
+
+void ProgressReporter::frame_done(int index_in_sequence, int frame_number, double seconds, double rays) {
+  ++frames_done_;
+  render_seconds_ += seconds;
+  rays_ += rays;
+  const double elapsed = clock_() - start_;
+  const int done = index_in_sequence + 1;
+  const int remaining = total_frames_ > done ? total_frames_ - done : 0;
+  const double left = done > 0 ? elapsed / done * remaining : 0.0;
+
+  char frame_text[32];
+  std::snprintf(frame_text, sizeof frame_text, "%04d", frame_number);
+  std::string line = "frame " + std::to_string(done) + "/" + std::to_string(total_frames_) + " (frame " +
+                     frame_text + ")  " + mrays_per_second(rays, seconds) + " Mrays/s  elapsed " +
+                     format_duration(elapsed) + "  left " + format_duration(left);
+  if (is_terminal_) {
+    const std::size_t length = line.size();
+    if (length < last_line_length_) line.append(last_line_length_ - length, ' ');
+    last_line_length_ = length;
+    out_ << '\r' << line << std::flush;
+    line_open_ = true;
+  } else {
+    out_ << line << '\n' << std::flush;
+  }
+}
+
+void ProgressReporter::finish() {
+  if (line_open_) out_ << '\n';
+  line_open_ = false;
+  const double elapsed = clock_() - start_;
+  const double per_frame = frames_done_ > 0 ? render_seconds_ / frames_done_ : 0.0;
+  char per_frame_text[32];
+  std::snprintf(per_frame_text, sizeof per_frame_text, "%.2f", per_frame);
+  out_ << frames_done_ << (frames_done_ == 1 ? " frame" : " frames") << " in " << format_duration(elapsed)
+       << " (" << per_frame_text << " s/frame, " << mrays_per_second(rays_, render_seconds_) << " Mrays/s)\n"
+       << std::flush;
+}
+
+}  // namespace camanim

@@ -1,0 +1,4 @@
+target_sources(camanim_tests PRIVATE test_frame_output.cpp)
+# The frame output tests read files back with OpenImageIO itself, independently
+# of camanim's writer.
+target_link_libraries(camanim_tests PRIVATE OpenImageIO::OpenImageIO)
