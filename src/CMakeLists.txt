@@ -17,6 +17,8 @@ if(CAMANIM_RENDERING)
   add_subdirectory(camanim/image)
   add_subdirectory(camanim/scene)
   add_subdirectory(camanim/render)
+  add_subdirectory(camanim/overlay)
+  add_subdirectory(camanim/regress)
 endif()
 
 add_subdirectory(app)

@@ -15,6 +15,8 @@ if(CAMANIM_RENDERING)
   add_subdirectory(scene)
   add_subdirectory(render)
   add_subdirectory(image)
+  add_subdirectory(overlay)
+  add_subdirectory(regress)
 endif()
 
 catch_discover_tests(camanim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

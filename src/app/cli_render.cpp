@@ -35,6 +35,7 @@ struct RenderOptions {
   std::string environment = "sky";
   std::vector<float> environment_color;
   std::string pixel;
+  std::string overlay;
 };
 
 std::pair<int, int> parse_pair(const std::string& text, char separator, const std::string& option) {
@@ -79,6 +80,7 @@ void apply_options(RenderOptions& o) {
     environment.color = {o.environment_color[0], o.environment_color[1], o.environment_color[2]};
   }
   if (!o.pixel.empty()) job.pixel = parse_pair(o.pixel, ',', "--pixel");
+  job.overlay_path = o.overlay == "path";
 }
 
 }  // namespace
@@ -123,10 +125,14 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       ->capture_default_str();
   command->add_option("--environment-rotation", job.settings.environment.rotation_degrees, "Degrees about +Y");
   command->add_flag("!--no-default-sun", job.settings.default_sun, "Do not add a sun to scenes without lights");
-  command->add_option("--clamp", job.settings.clamp_indirect, "Clamp indirect contributions (0 = off)");
+  command->add_option("--clamp", job.settings.clamp_indirect, "Largest indirect contribution per path, as in Cycles (0 = off)")
+      ->capture_default_str();
   command->add_option("--ao-distance", job.settings.ao_distance, "Occlusion reach in scene units (default 10% of the scene)");
   command->add_option("--scene", job.scene_index, "glTF scene index (default: the file's default scene)");
   command->add_flag("--lenient", job.lenient, "Render with missing textures (warn instead of failing)");
+  command->add_option("--overlay", o->overlay,
+                      "path: draw the upcoming path, the next keys and a frame/time stamp into the frames (review copies)")
+      ->check(CLI::IsMember({"path"}));
   command->add_option("--pixel", o->pixel, "X,Y: print this pixel's value for each frame instead of writing files");
   command->footer(
       "Frames are written atomically with the camera pose and a settings fingerprint in the header. "

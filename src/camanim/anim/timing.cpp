@@ -64,13 +64,31 @@ ArcLengthTable::ArcLengthTable(const std::vector<CubicSegment<glm::dvec3>>& segm
   }
 }
 
-double ArcLengthTable::length_in(std::size_t segment, double u0, double u1) const {
-  const CubicSegment<glm::dvec3>& cubic = (*segments_)[segment];
+namespace {
+
+double gauss_legendre(const CubicSegment<glm::dvec3>& cubic, double u0, double u1) {
   const double half = 0.5 * (u1 - u0);
   const double mid = 0.5 * (u1 + u0);
   double sum = 0.0;
   for (std::size_t i = 0; i < kNodes.size(); ++i) sum += kWeights[i] * speed_in_u(cubic, mid + half * kNodes[i]);
   return sum * half;
+}
+
+// Adaptive: where the speed nearly vanishes (a path that almost reverses) |c'| has a
+// kink that a fixed rule misses, so halves are compared and refined there.
+double adaptive_length(const CubicSegment<glm::dvec3>& cubic, double u0, double u1, double whole, int depth) {
+  const double mid = 0.5 * (u0 + u1);
+  const double left = gauss_legendre(cubic, u0, mid);
+  const double right = gauss_legendre(cubic, mid, u1);
+  if (depth <= 0 || std::abs(left + right - whole) <= 1e-14 * std::max(1.0, std::abs(whole))) return left + right;
+  return adaptive_length(cubic, u0, mid, left, depth - 1) + adaptive_length(cubic, mid, u1, right, depth - 1);
+}
+
+}  // namespace
+
+double ArcLengthTable::length_in(std::size_t segment, double u0, double u1) const {
+  const CubicSegment<glm::dvec3>& cubic = (*segments_)[segment];
+  return adaptive_length(cubic, u0, u1, gauss_legendre(cubic, u0, u1), 20);
 }
 
 double ArcLengthTable::length_at(double t) const {

@@ -45,8 +45,8 @@ struct EaseProfile {
   double rate(double x) const;  // dp/dx, per second
 };
 
-// Cumulative arc length of the position spline, accurate to ~1e-10 relative
-// (Gauss-Legendre on fixed sub-intervals, Newton with bisection to invert).
+// Cumulative arc length of the position spline, accurate to ~1e-12 relative
+// (adaptive Gauss-Legendre on 32 sub-intervals per segment, Newton with bisection to invert).
 class ArcLengthTable {
  public:
   explicit ArcLengthTable(const std::vector<CubicSegment<glm::dvec3>>& segments);

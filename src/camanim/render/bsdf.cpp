@@ -1,6 +1,7 @@
 #include "camanim/render/bsdf.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "camanim/render/sampling.hpp"
@@ -22,6 +23,67 @@ float smith_visibility(float cos_o, float cos_i, float alpha) {
   const float light = cos_o * std::sqrt(cos_i * cos_i * (1.0f - a2) + a2);
   const float denominator = view + light;
   return denominator > 0.0f ? 0.5f / denominator : 0.0f;
+}
+
+// Specular directional albedo E(mu) of the dielectric GGX layer (F0 = 0.04) and its
+// cosine-weighted mean, tabulated over roughness and sqrt(mu), mu = cos(theta):
+// the square root spends the table's resolution near grazing, where E changes fastest.
+class DielectricAlbedo {
+ public:
+  static constexpr int kSize = 32;
+  DielectricAlbedo() {
+    constexpr int kStrata = 48;
+    for (int r = 0; r < kSize; ++r) {
+      const float roughness = static_cast<float>(r) / (kSize - 1);
+      const float alpha = std::max(roughness * roughness, 1e-3f);
+      double mean = 0.0;
+      for (int m = 0; m < kSize; ++m) {
+        const float t = static_cast<float>(m) / (kSize - 1);
+        const float mu = std::max(1e-4f, t * t);
+        const glm::vec3 wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
+        double sum = 0.0;
+        // Visible-normal sampling makes each term F G2 / G1 (deterministic strata).
+        for (int i = 0; i < kStrata; ++i)
+          for (int j = 0; j < kStrata; ++j) {
+            const glm::vec2 u((static_cast<float>(i) + 0.5f) / kStrata, (static_cast<float>(j) + 0.5f) / kStrata);
+            const glm::vec3 h = sample_ggx_visible_normal(wo, alpha, u);
+            const glm::vec3 wi = glm::reflect(-wo, h);
+            if (wi.z <= 0.0f) continue;
+            const float g1 = ggx_g1(wo, alpha);
+            const float g2 = smith_visibility(wo.z, wi.z, alpha) * 4.0f * wo.z * wi.z;
+            sum += schlick(glm::vec3(0.04f), glm::dot(wo, h)).x * g2 / std::max(g1, 1e-8f);
+          }
+        table_[static_cast<std::size_t>(r * kSize + m)] = static_cast<float>(sum / (kStrata * kStrata));
+        // E_avg = integral of 2 E mu dmu = integral of 4 E t^3 dt (trapezoid rule).
+        const double end_weight = (m == 0 || m == kSize - 1) ? 0.5 : 1.0;
+        mean += end_weight * 4.0 * table_[static_cast<std::size_t>(r * kSize + m)] * t * t * t / (kSize - 1);
+      }
+      mean_[static_cast<std::size_t>(r)] = static_cast<float>(std::min(mean, 0.999));
+    }
+  }
+  float albedo(float roughness, float mu) const {
+    const float fr = std::clamp(roughness, 0.0f, 1.0f) * (kSize - 1);
+    const float fm = std::sqrt(std::clamp(mu, 0.0f, 1.0f)) * (kSize - 1);
+    const int r0 = std::min(kSize - 2, static_cast<int>(fr)), m0 = std::min(kSize - 2, static_cast<int>(fm));
+    const float tr = fr - static_cast<float>(r0), tm = fm - static_cast<float>(m0);
+    const auto at = [&](int r, int m) { return table_[static_cast<std::size_t>(r * kSize + m)]; };
+    return (1 - tr) * ((1 - tm) * at(r0, m0) + tm * at(r0, m0 + 1)) + tr * ((1 - tm) * at(r0 + 1, m0) + tm * at(r0 + 1, m0 + 1));
+  }
+  float mean(float roughness) const {
+    const float fr = std::clamp(roughness, 0.0f, 1.0f) * (kSize - 1);
+    const int r0 = std::min(kSize - 2, static_cast<int>(fr));
+    const float tr = fr - static_cast<float>(r0);
+    return (1 - tr) * mean_[static_cast<std::size_t>(r0)] + tr * mean_[static_cast<std::size_t>(r0) + 1];
+  }
+
+ private:
+  std::array<float, kSize * kSize> table_{};
+  std::array<float, kSize> mean_{};
+};
+
+const DielectricAlbedo& dielectric_albedo() {
+  static const DielectricAlbedo table;
+  return table;
 }
 
 }  // namespace
@@ -64,12 +126,20 @@ glm::vec3 GltfBsdf::eval_cos(const glm::vec3& wo, const glm::vec3& wi) const {
   if (wo.z <= 0.0f || wi.z <= 0.0f) return glm::vec3(0.0f);
   const glm::vec3 h = glm::normalize(wo + wi);
   const float a = alpha();
-  const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base_color, metallic);
-  const glm::vec3 fresnel = schlick(f0, glm::dot(wo, h));
-  const glm::vec3 diffuse_color = base_color * (1.0f - metallic);
-  const glm::vec3 diffuse = (glm::vec3(1.0f) - fresnel) * diffuse_color * kInvPi;
-  const glm::vec3 specular = fresnel * (ggx_distribution(h.z, a) * smith_visibility(wo.z, wi.z, a));
-  return (diffuse + specular) * wi.z;
+  const float specular_shape = ggx_distribution(h.z, a) * smith_visibility(wo.z, wi.z, a);
+  const float wo_h = glm::dot(wo, h);
+  // Metal: GGX with Schlick Fresnel from F0 = base colour (appendix B's metal_brdf).
+  const glm::vec3 metal = schlick(base_color, wo_h) * specular_shape;
+  // Dielectric: GGX with F0 = 0.04 over Lambert. Appendix B mixes the two with
+  // 1 - F(v.h), which reflects up to ~80% more than it receives at grazing angles on
+  // smooth surfaces; camanim instead scales the diffuse by the light the specular
+  // layer leaves, (1 - E(wo)) (1 - E(wi)) / (1 - E_avg) (Kelemen and Szirmay-Kalos),
+  // which is reciprocal and conserves energy exactly for a white surface.
+  const DielectricAlbedo& table = dielectric_albedo();
+  const float diffuse_weight = (1.0f - table.albedo(roughness, wo.z)) * (1.0f - table.albedo(roughness, wi.z)) /
+                               (1.0f - table.mean(roughness));
+  const glm::vec3 dielectric = base_color * (kInvPi * diffuse_weight) + schlick(glm::vec3(0.04f), wo_h) * specular_shape;
+  return glm::mix(dielectric, metal, metallic) * wi.z;
 }
 
 float GltfBsdf::specular_probability(const glm::vec3& wo) const {

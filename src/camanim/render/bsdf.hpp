@@ -1,6 +1,9 @@
-// The glTF 2.0 metallic-roughness BRDF (specification, appendix B): Lambert
-// diffuse and a GGX microfacet specular lobe with the height-correlated Smith
-// visibility, mixed by a Schlick Fresnel term with F0 = mix(0.04, base, metallic).
+// The glTF 2.0 metallic-roughness BRDF (specification, appendix B): a GGX
+// microfacet lobe with the height-correlated Smith visibility and Schlick Fresnel,
+// F0 = base colour for metal and 0.04 over Lambert for dielectrics, mixed by
+// metallic. One deliberate change: the dielectric's diffuse is weighted by the
+// energy its specular layer leaves (albedo scaling), not by 1 - F(v.h), so the
+// BRDF never reflects more than it receives (see eval_cos).
 // Directions are in the local shading frame (+Z = shading normal) and point away
 // from the surface.
 #pragma once

@@ -1,6 +1,7 @@
 #include "camanim/render/integrators.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -40,6 +41,46 @@ glm::vec3 punctual_light(const RenderScene& scene, const SurfacePoint& surface, 
     if (visible(scene, origin, sample, rays)) sum += f * sample.contribution;
   }
   return sum;
+}
+
+// One punctual light chosen in proportion to its unshadowed contribution, so a
+// path pays for one shadow ray however many lights the scene has (unbiased).
+glm::vec3 one_punctual_light(const RenderScene& scene, const SurfacePoint& surface, const GltfBsdf& bsdf,
+                             const Frame& frame, const glm::vec3& wo, const glm::vec3& origin, float u,
+                             std::uint64_t& rays) {
+  const auto& lights = scene.lights().punctual();
+  constexpr std::size_t kMaxLights = 64;
+  if (lights.size() > kMaxLights) {
+    // Many lights: pick uniformly instead of weighing them all.
+    const auto index = std::min(lights.size() - 1, static_cast<std::size_t>(u * static_cast<float>(lights.size())));
+    const LightSample sample = scene.lights().sample_punctual(lights[index], surface.position);
+    if (glm::dot(sample.direction, surface.geometric_normal) <= 0.0f) return glm::vec3(0.0f);
+    const glm::vec3 f = bsdf.eval_cos(wo, frame.to_local(sample.direction));
+    if (max_component(f * sample.contribution) <= 0.0f || !visible(scene, origin, sample, rays)) return glm::vec3(0.0f);
+    return f * sample.contribution * static_cast<float>(lights.size());
+  }
+  std::array<glm::vec3, kMaxLights> unshadowed;
+  std::array<LightSample, kMaxLights> samples;
+  float total = 0.0f;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    samples[i] = scene.lights().sample_punctual(lights[i], surface.position);
+    unshadowed[i] = glm::vec3(0.0f);
+    if (glm::dot(samples[i].direction, surface.geometric_normal) > 0.0f)
+      unshadowed[i] = bsdf.eval_cos(wo, frame.to_local(samples[i].direction)) * samples[i].contribution;
+    total += luminance(glm::max(unshadowed[i], glm::vec3(0.0f)));
+  }
+  if (!(total > 0.0f)) return glm::vec3(0.0f);
+  float target = u * total;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const float weight = luminance(glm::max(unshadowed[i], glm::vec3(0.0f)));
+    if (weight <= 0.0f) continue;
+    if (target < weight || i + 1 == lights.size()) {
+      if (!visible(scene, origin, samples[i], rays)) return glm::vec3(0.0f);
+      return unshadowed[i] * (total / weight);
+    }
+    target -= weight;
+  }
+  return glm::vec3(0.0f);
 }
 
 }  // namespace
@@ -98,7 +139,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     const glm::vec3 wo = frame.to_local(-direction);
     const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
 
-    add(throughput * punctual_light(scene, surface, bsdf, frame, wo, point, rays), bounce);
+    add(throughput * one_punctual_light(scene, surface, bsdf, frame, wo, point, rng.next_float(), rays), bounce);
 
     if (lights.has_emissive()) {
       const float u_select = rng.next_float();
@@ -159,16 +200,28 @@ RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& 
   const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
   result.radiance = surface.emission + punctual_light(scene, surface, bsdf, frame, wo, point, rays);
 
-  // Ambient: the sky's cosine-weighted mean, darkened by one ambient-occlusion ray.
+  // Ambient: the sky's cosine-weighted mean, darkened by one ambient-occlusion ray
+  // whose weight grows with the free distance, which is far less grainy than a hit/miss test.
   float ambient_visibility = surface.occlusion;
   const float reach = settings.ao_distance > 0.0f ? settings.ao_distance : 0.1f * scene.diagonal();
   const glm::vec3 ao_direction = frame.to_world(sample_cosine_hemisphere(rng.next_2d()));
   if (glm::dot(ao_direction, surface.geometric_normal) > 0.0f) {
     ++rays;
-    if (scene.tracer().occluded(point, ao_direction, 0.0f, reach)) ambient_visibility *= 0.15f;
+    TraceHit blocker;
+    if (scene.tracer().intersect(point, ao_direction, 0.0f, reach, blocker))
+      ambient_visibility *= 0.2f + 0.8f * std::sqrt(blocker.t / reach);
   }
-  const glm::vec3 diffuse = surface.base_color * (1.0f - surface.metallic) + 0.25f * surface.metallic * surface.base_color;
+  const glm::vec3 diffuse = surface.base_color * (1.0f - surface.metallic);
   result.radiance += diffuse * scene.environment().ambient_up() * ambient_visibility;
+  // Glossy surfaces mirror the environment (no occlusion: a preview approximation).
+  const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), surface.base_color, surface.metallic);
+  const float cos_view = std::max(0.0f, wo.z);
+  const float fresnel_tail = std::pow(1.0f - cos_view, 5.0f);
+  const glm::vec3 reflectance = f0 + (glm::vec3(1.0f) - f0) * fresnel_tail * (1.0f - surface.roughness);
+  const glm::vec3 mirror = glm::reflect(ray.direction, surface.shading_normal);
+  const glm::vec3 blurred = glm::mix(scene.environment().radiance(mirror), scene.environment().ambient_up(),
+                                     surface.roughness);
+  result.radiance += reflectance * blurred * ambient_visibility;
   // Emissive triangles light the preview through one light sample as well.
   if (scene.lights().has_emissive()) {
     const float u_select = rng.next_float();

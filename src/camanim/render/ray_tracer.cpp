@@ -132,12 +132,16 @@ RayTracer::RayTracer(const SceneGeometry& geometry) : impl_(std::make_unique<Imp
                                           std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
   rtcSetDeviceErrorFunction(impl_->device, &Impl::on_error, impl_.get());
   impl_->top = rtcNewScene(impl_->device);
+  // Robust (watertight) triangle tests: without them about 1 ray in 200,000 slips
+  // through the shared edge of two triangles (found against Cycles on 2CylinderEngine).
+  rtcSetSceneFlags(impl_->top, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(impl_->top, RTC_BUILD_QUALITY_HIGH);
 
   impl_->mesh_scenes.assign(scene.meshes.size(), nullptr);
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     if (!geometry.is_shared(static_cast<int>(m))) continue;
     RTCScene mesh_scene = rtcNewScene(impl_->device);
+    rtcSetSceneFlags(mesh_scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(mesh_scene, RTC_BUILD_QUALITY_HIGH);
     for (std::size_t p = 0; p < scene.meshes[m].primitives.size(); ++p) {
       const MeshPrimitive& primitive = scene.meshes[m].primitives[p];

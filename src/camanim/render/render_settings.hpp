@@ -52,7 +52,10 @@ struct RenderSettings {
   int max_bounces = 4;
   std::uint64_t seed = 0;
   float ao_distance = 0.0f;  // 0 = 10% of the scene's bounding-box diagonal
-  float clamp_indirect = 0.0f;  // 0 = off; else the maximum of a path's indirect contribution
+  // Largest indirect contribution of one path (0 = off). 10 as in Cycles: removes
+  // rare fireflies at a small, documented bias.
+  float clamp_indirect = 10.0f;
+  bool transparent_background = false;  // camera rays that miss contribute nothing (alpha output)
   EnvironmentSettings environment;
   // Add a sun when the scene has no light of its own (punctual or emissive).
   bool default_sun = true;

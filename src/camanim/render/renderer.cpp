@@ -74,6 +74,7 @@ PixelValue shade_pixel(const RenderScene& scene, const FrameCamera& camera, cons
       case Integrator::ao: result = render::radiance_ao(scene, settings, ray, rng, value.rays); break;
       case Integrator::eyelight: break;  // packets: see shade_eyelight_block
     }
+    if (!result.hit && settings.transparent_background) result.radiance = glm::vec3(0.0f);
     if (!finite(result.radiance)) {
       ++value.nonfinite;
       result.radiance = glm::vec3(0.0f);

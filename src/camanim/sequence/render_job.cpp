@@ -9,6 +9,7 @@
 #include "camanim/base/text.hpp"
 #include "camanim/camera/frame_camera.hpp"
 #include "camanim/image/float_image.hpp"
+#include "camanim/overlay/path_overlay.hpp"
 #include "camanim/path/path_file.hpp"
 #include "camanim/render/renderer.hpp"
 #include "camanim/scene/gltf_loader.hpp"
@@ -50,7 +51,9 @@ void prepare_output_directory(const std::filesystem::path& first_frame) {
     throw OutputError(located_message(directory.string(), "", "cannot create output directory: " + error.message()));
 }
 
-FrameMetadata frame_metadata(const PathSample& sample, const std::string& fingerprint, const std::string& settings) {
+}  // namespace
+
+FrameMetadata shot_frame_metadata(const PathSample& sample, const std::string& fingerprint, const std::string& settings) {
   FrameMetadata metadata;
   metadata.frame = sample.frame;
   metadata.time = sample.time;
@@ -62,7 +65,12 @@ FrameMetadata frame_metadata(const PathSample& sample, const std::string& finger
   return metadata;
 }
 
-}  // namespace
+FrameCamera shot_frame_camera(const CameraPath& path, const PathSample& sample, int width, int height) {
+  FrameCamera camera = make_frame_camera(sample.pose, width, height);
+  camera.aperture_radius = path.aperture_radius;
+  camera.focus_distance = path.focus_distance;
+  return camera;
+}
 
 std::string describe_settings(const RenderJob& job, int width, int height) {
   const RenderSettings& s = job.settings;
@@ -76,7 +84,7 @@ std::string describe_settings(const RenderJob& job, int width, int height) {
        << " clamp=" << format_double(s.clamp_indirect) << " ao_distance=" << format_double(s.ao_distance)
        << " tonemap=" << to_string(job.output.tone_map) << " exposure=" << format_double(job.output.exposure_ev)
        << " bits=" << job.output.bits << " alpha=" << job.output.write_alpha << " aov=" << s.aov_depth << s.aov_normal
-       << s.aov_albedo << " version=" << CAMANIM_VERSION;
+       << s.aov_albedo << (job.overlay_path ? " overlay=path" : "") << " version=" << CAMANIM_VERSION;
   return text.str();
 }
 
@@ -115,6 +123,7 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   RenderSettings settings = job.settings;
   settings.width = width;
   settings.height = height;
+  settings.transparent_background = job.output.write_alpha;
   const RenderScene render_scene(scene, settings, std::move(environment_map));
   report.build_seconds = seconds_since(build_start);
 
@@ -129,9 +138,7 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const int frame = frames[i];
     const PathSample sample = shot.sample(frame);
-    FrameCamera camera = make_frame_camera(sample.pose, width, height);
-    camera.aperture_radius = path.aperture_radius;
-    camera.focus_distance = path.focus_distance;
+    const FrameCamera camera = shot_frame_camera(path, sample, width, height);
     if (job.pixel) {
       const glm::vec4 value = render_pixel(render_scene, camera, settings, frame, job.pixel->first, job.pixel->second);
       std::cout << "frame " << frame << " pixel " << job.pixel->first << "," << job.pixel->second << ": rgba "
@@ -150,7 +157,10 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
     FrameStats stats;
     const FrameBuffer buffer = render_frame(render_scene, camera, settings, frame, &stats);
     const auto write_start = Clock::now();
-    const WriteReport written = write_frame(file, buffer, job.output, frame_metadata(sample, fingerprint.hex(), settings_text));
+    const std::optional<Canvas> overlay =
+        job.overlay_path ? std::optional(draw_frame_overlay(camera, path, shot, frame, &render_scene.tracer())) : std::nullopt;
+    const WriteReport written = write_frame(file, buffer, job.output, shot_frame_metadata(sample, fingerprint.hex(), settings_text),
+                                            overlay ? &*overlay : nullptr);
     report.write_seconds += seconds_since(write_start);
     if (stats.nonfinite_samples > 0 || written.nonfinite_values > 0)
       log << "camanim: warning: " << file.string() << ": " << stats.nonfinite_samples

@@ -1,0 +1,142 @@
+// The glTF BRDF: energy conservation, reciprocity, and sampling that matches its pdf.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "camanim/render/bsdf.hpp"
+#include "camanim/render/sampling.hpp"
+
+using namespace camanim::render;
+
+namespace {
+
+glm::vec3 direction_from_angle(float theta) { return {std::sin(theta), 0.0f, std::cos(theta)}; }
+
+// Integral of f cos over the hemisphere by stratified uniform sampling (independent of sample()).
+glm::vec3 albedo_uniform(const GltfBsdf& bsdf, const glm::vec3& wo, int n = 512) {
+  glm::vec3 sum(0.0f);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const float z = (static_cast<float>(i) + 0.5f) / static_cast<float>(n);
+      const float phi = 2.0f * kPi * (static_cast<float>(j) + 0.5f) / static_cast<float>(n);
+      const float r = std::sqrt(1.0f - z * z);
+      sum += bsdf.eval_cos(wo, {r * std::cos(phi), r * std::sin(phi), z});
+    }
+  return sum * (2.0f * kPi / static_cast<float>(n * n));
+}
+
+}  // namespace
+
+// Directional albedo by importance sampling, accurate for narrow lobes too.
+glm::vec3 albedo_sampled(const GltfBsdf& bsdf, const glm::vec3& wo, int n = 200000) {
+  Pcg32 rng(11, 5);
+  glm::vec3 sum(0.0f);
+  for (int i = 0; i < n; ++i) {
+    const float u = rng.next_float();
+    const GltfBsdf::Sample s = bsdf.sample(wo, u, rng.next_2d());
+    if (s.pdf > 0.0f) sum += s.weight;
+  }
+  return sum / static_cast<float>(n);
+}
+
+TEST_CASE("bsdf: reflects at most the energy it receives", "[bsdf]") {
+  for (float metallic : {0.0f, 0.5f, 1.0f})
+    for (float roughness : {0.05f, 0.3f, 0.7f, 1.0f})
+      for (float theta : {0.0f, 0.7f, 1.3f, 1.55f}) {
+        const GltfBsdf bsdf{glm::vec3(1.0f), metallic, roughness};
+        const glm::vec3 albedo = albedo_sampled(bsdf, direction_from_angle(theta));
+        INFO("metallic " << metallic << " roughness " << roughness << " theta " << theta << " albedo " << albedo.x);
+        // Within 1%: the albedo tables are interpolated, which matters only at grazing angles.
+        REQUIRE(albedo.x <= 1.01f);
+        // Single-scattering GGX loses what would bounce between microfacets: a white metal
+        // at roughness 1 keeps only about 0.31 at normal incidence (no multiple-scattering
+        // compensation yet); smoother or dielectric surfaces keep most of the light.
+        REQUIRE(albedo.x > (metallic == 1.0f && roughness == 1.0f ? 0.28f : 0.5f));
+      }
+}
+
+TEST_CASE("bsdf: a white dielectric reflects all the light it receives, at any angle", "[bsdf]") {
+  // Albedo scaling gives exactly 1 for a white base (up to the tables' interpolation).
+  for (float roughness : {0.05f, 0.5f, 1.0f})
+    for (float theta : {0.0f, 0.8f, 1.4f}) {
+      const glm::vec3 albedo = albedo_sampled(GltfBsdf{glm::vec3(1.0f), 0.0f, roughness}, direction_from_angle(theta));
+      INFO("roughness " << roughness << " theta " << theta);
+      REQUIRE(albedo.x == Approx(1.0).margin(0.01));
+    }
+  const GltfBsdf bsdf{glm::vec3(1.0f), 0.0f, 1.0f};
+  const GltfBsdf black{glm::vec3(0.0f), 0.0f, 1.0f};
+  REQUIRE(albedo_uniform(black, direction_from_angle(0.3f)).x < 0.06f);  // only the 4% specular layer
+}
+
+TEST_CASE("bsdf: f is reciprocal", "[bsdf]") {
+  std::mt19937 engine(41);
+  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+  for (int trial = 0; trial < 200; ++trial) {
+    const GltfBsdf bsdf{glm::vec3(uniform(engine), uniform(engine), uniform(engine)), uniform(engine),
+                        0.05f + 0.95f * uniform(engine)};
+    const glm::vec3 a = sample_cosine_hemisphere({uniform(engine), uniform(engine)});
+    const glm::vec3 b = sample_cosine_hemisphere({uniform(engine), uniform(engine)});
+    if (a.z < 1e-3f || b.z < 1e-3f) continue;
+    const glm::vec3 fab = bsdf.eval_cos(a, b) / b.z;
+    const glm::vec3 fba = bsdf.eval_cos(b, a) / a.z;
+    REQUIRE(fab.x == Approx(fba.x).epsilon(1e-4).margin(1e-6));
+  }
+}
+
+TEST_CASE("bsdf: sampled directions follow pdf(), which integrates to one", "[bsdf]") {
+  Pcg32 rng(7, 3);
+  for (float roughness : {0.2f, 0.6f, 1.0f}) {
+    for (float metallic : {0.0f, 1.0f}) {
+      const GltfBsdf bsdf{glm::vec3(0.8f, 0.6f, 0.4f), metallic, roughness};
+      const glm::vec3 wo = direction_from_angle(0.9f);
+      // The importance-sampled estimate of the albedo must match the uniform estimate.
+      glm::vec3 sampled(0.0f);
+      const int n = 400000;
+      int valid = 0;
+      for (int i = 0; i < n; ++i) {
+        const float u = rng.next_float();
+        const GltfBsdf::Sample s = bsdf.sample(wo, u, rng.next_2d());
+        if (s.pdf > 0.0f) {
+          sampled += s.weight;
+          ++valid;
+        }
+      }
+      sampled /= static_cast<float>(n);
+      const glm::vec3 reference = albedo_uniform(bsdf, wo);
+      INFO("roughness " << roughness << " metallic " << metallic);
+      REQUIRE(sampled.x == Approx(reference.x).epsilon(0.01));
+      REQUIRE(sampled.z == Approx(reference.z).epsilon(0.01));
+      // pdf integrates over the upper hemisphere to the share of samples that land there
+      // (GGX reflections below the horizon are returned with pdf 0).
+      double total = 0.0;
+      const int m = 400;
+      for (int i = 0; i < m; ++i)
+        for (int j = 0; j < m; ++j) {
+          const float z = (static_cast<float>(i) + 0.5f) / static_cast<float>(m);
+          const float phi = 2.0f * kPi * (static_cast<float>(j) + 0.5f) / static_cast<float>(m);
+          const float r = std::sqrt(1.0f - z * z);
+          total += bsdf.pdf(wo, {r * std::cos(phi), r * std::sin(phi), z});
+        }
+      REQUIRE(total * 2.0 * kPi / (m * m) == Approx(static_cast<double>(valid) / n).epsilon(0.01));
+      if (metallic == 0.0f) REQUIRE(static_cast<double>(valid) / n > 0.9);
+    }
+  }
+}
+
+TEST_CASE("sampling: filter offsets stay within the Blackman-Harris radius and are centred", "[sampling]") {
+  const FilterSampler filter;
+  REQUIRE(filter.sample(0.0f) == Approx(-FilterSampler::kRadius));
+  REQUIRE(filter.sample(0.5f) == Approx(0.0f).margin(1e-3));
+  REQUIRE(filter.sample(0.999f) < FilterSampler::kRadius);
+  // The window is narrow: half of the samples fall within +-0.35 px.
+  REQUIRE(std::abs(filter.sample(0.25f)) < 0.4f);
+  REQUIRE(std::abs(filter.sample(0.25f)) > 0.2f);
+}
+
+TEST_CASE("sampling: random streams depend only on seed, frame, pixel and sample", "[sampling]") {
+  Pcg32 a = sample_rng(1, 2, 3, 4, 5), b = sample_rng(1, 2, 3, 4, 5), c = sample_rng(1, 2, 3, 4, 6);
+  const float first = a.next_float();
+  REQUIRE(first == b.next_float());
+  REQUIRE(first != c.next_float());
+  REQUIRE(sample_rng(1, 2, 3, 4, 5).next_float() != sample_rng(1, 2, 4, 3, 5).next_float());  // x and y not symmetric
+}
