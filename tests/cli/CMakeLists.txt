@@ -58,3 +58,39 @@ foreach(example ${example_paths})
   get_filename_component(example_name ${example} NAME_WE)
   cli_test(lint_paths_${example_name} 0 STDOUT "ok" ARGS lint ${example})
 endforeach()
+
+if(CAMANIM_RENDERING)
+  set(render_out ${CMAKE_CURRENT_BINARY_DIR}/render_out)
+  set(assimp_models /usr/share/assimp/models/glTF2)
+  cli_test(render_help 0 STDOUT "--skip-existing" ARGS render --help)
+  cli_test(info_help 0 STDOUT "SCENE" ARGS info --help)
+  cli_test(info_colonnade 0 STDOUT "triangles: 52582 unique, 361346 instanced" ARGS info scenes/colonnade.glb)
+  cli_test(render_small 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb paths/flythrough.json
+           -o "${render_out}/frame_####.png" --frames 5 --resolution 64x36 --integrator preview --spp 1 --overwrite)
+  cli_test(render_exr_aovs 0 ARGS render scenes/colonnade.glb paths/flythrough.json
+           -o ${render_out}/aov_%04d.exr --frames 5 --resolution 32x18 --integrator eyelight --aov depth,normal,albedo,alpha
+           --overwrite)
+  cli_test(render_pixel 0 STDOUT "frame 3 pixel 10,5: rgba" ARGS render scenes/colonnade.glb paths/flythrough.json
+           -o "${render_out}/unused_####.png" --frames 3 --resolution 32x18 --integrator eyelight --pixel 10,5)
+  cli_test(render_missing_scene 2 ONE_LINE STDERR "no_scene.glb" ARGS render tests/cli/data/no_scene.glb paths/orbit.json
+           -o "${render_out}/x_####.png")
+  cli_test(render_not_gltf 2 ONE_LINE STDERR "typo.json" ARGS render tests/cli/data/typo.json paths/orbit.json
+           -o "${render_out}/y_####.png")
+  cli_test(render_bad_frames 2 ONE_LINE STDERR "--frames" ARGS render scenes/colonnade.glb paths/orbit.json
+           -o "${render_out}/z_####.png" --frames 9000)
+  cli_test(render_no_placeholder 2 ONE_LINE STDERR "placeholder" ARGS render scenes/colonnade.glb paths/orbit.json
+           -o ${render_out}/frame.png)
+  cli_test(render_bad_extension 2 ONE_LINE STDERR "frame_0000.bmpx" ARGS render scenes/colonnade.glb paths/orbit.json
+           -o "${render_out}/frame_####.bmpx")
+  cli_test(render_absurd_resolution 2 ONE_LINE STDERR "--resolution" ARGS render scenes/colonnade.glb paths/orbit.json
+           -o "${render_out}/r_####.png" --resolution 100000x100000)
+  cli_test(render_bad_integrator 2 STDERR "integrator" ARGS render scenes/colonnade.glb paths/orbit.json
+           -o "${render_out}/i_####.png" --integrator magic)
+  if(EXISTS ${assimp_models})
+    cli_test(render_recursive_nodes 2 ONE_LINE STDERR "RecursiveNodes" ARGS render
+             ${assimp_models}/RecursiveNodes/RecursiveNodes.gltf paths/orbit.json -o "${render_out}/n_####.png")
+    cli_test(render_missing_bin 2 ONE_LINE STDERR "MissingBin" ARGS render
+             ${assimp_models}/MissingBin/BoxTextured.gltf paths/orbit.json -o "${render_out}/m_####.png")
+  endif()
+  set_tests_properties(cli.render_exr_aovs cli.render_pixel PROPERTIES DEPENDS cli.render_small)
+endif()
