@@ -94,3 +94,9 @@ if(CAMANIM_RENDERING)
   endif()
   set_tests_properties(cli.render_exr_aovs cli.render_pixel PROPERTIES DEPENDS cli.render_small)
 endif()
+
+# The JSON Schema in docs/ agrees with camanim's validation (python3-jsonschema).
+find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DEBIAN_PYTHON)
+  add_test(NAME schema.paths COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tests/schema/validate_paths.py ${PROJECT_SOURCE_DIR})
+endif()
