@@ -17,6 +17,7 @@ include(CamanimWarnings)
 
 add_subdirectory(src)
 add_subdirectory(tools)
+add_subdirectory(bench)
 
 if(CAMANIM_TESTS)
   enable_testing()

@@ -139,7 +139,7 @@ RayTracer::RayTracer(const SceneGeometry& geometry) : impl_(std::make_unique<Imp
 
   impl_->mesh_scenes.assign(scene.meshes.size(), nullptr);
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
-    if (!geometry.is_shared(static_cast<int>(m))) continue;
+    if (!geometry.is_instanced(static_cast<int>(m))) continue;
     RTCScene mesh_scene = rtcNewScene(impl_->device);
     rtcSetSceneFlags(mesh_scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(mesh_scene, RTC_BUILD_QUALITY_HIGH);

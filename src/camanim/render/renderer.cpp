@@ -86,14 +86,35 @@ PixelValue shade_pixel(const RenderScene& scene, const FrameCamera& camera, cons
   return value;
 }
 
+// Pinhole camera rays in float, for the packet path: the same formula as
+// generate_ray(), without doubles or a random stream when one sample is enough.
+struct FastPinhole {
+  glm::vec3 origin, right, up, forward;
+  float scale_x, scale_y;  // film extent per pixel
+  float tan_half, aspect;
+  explicit FastPinhole(const FrameCamera& camera)
+      : origin(camera.origin), right(camera.right), up(camera.up), forward(camera.forward),
+        scale_x(static_cast<float>(2.0 * camera.tan_half_vfov * camera.aspect() / camera.width)),
+        scale_y(static_cast<float>(2.0 * camera.tan_half_vfov / camera.height)),
+        tan_half(static_cast<float>(camera.tan_half_vfov)), aspect(static_cast<float>(camera.aspect())) {}
+  glm::vec3 direction(float px, float py) const {
+    const float film_x = px * scale_x - tan_half * aspect;
+    const float film_y = tan_half - py * scale_y;
+    return glm::normalize(film_x * right + film_y * up + forward);
+  }
+};
+
 // Eyelight for a block of up to 4 x 4 pixels with 16-wide packets; `only` restricts it to one pixel.
 void shade_eyelight_block(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
                           const FilterSampler& filter, int frame, int x0, int y0, int only_x, int only_y,
                           glm::vec4* out, std::uint64_t& rays) {
   const int spp = settings.samples_per_pixel();
+  const bool simple = spp == 1 && camera.projection == Projection::perspective && camera.aperture_radius <= 0.0;
+  const FastPinhole pinhole(camera);
   std::array<glm::vec4, render::kPacketSize> sums{};
+  render::RayPacket packet;
+  render::HitPacket hits;
   for (int s = 0; s < spp; ++s) {
-    render::RayPacket packet{};
     for (int lane = 0; lane < render::kPacketSize; ++lane) {
       const auto k = static_cast<std::size_t>(lane);
       const int x = x0 + lane % kBlock, y = y0 + lane / kBlock;
@@ -105,26 +126,32 @@ void shade_eyelight_block(const RenderScene& scene, const FrameCamera& camera, c
         packet.tfar[k] = 0.0f;
         continue;
       }
-      Pcg32 rng = render::sample_rng(settings.seed, frame, x, y, s);
-      const glm::vec2 offset = spp > 1 ? filter.sample(rng.next_2d()) : glm::vec2(0.0f);
-      const CameraRay ray = camera_ray(camera, {x + 0.5 + offset.x, y + 0.5 + offset.y}, rng);
+      CameraRay ray;
+      if (simple) {
+        ray = {pinhole.origin, pinhole.direction(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f)};
+      } else {
+        Pcg32 rng = render::sample_rng(settings.seed, frame, x, y, s);
+        const glm::vec2 offset = spp > 1 ? filter.sample(rng.next_2d()) : glm::vec2(0.0f);
+        ray = camera_ray(camera, {x + 0.5 + offset.x, y + 0.5 + offset.y}, rng);
+      }
       packet.org_x[k] = ray.origin.x; packet.org_y[k] = ray.origin.y; packet.org_z[k] = ray.origin.z;
       packet.dir_x[k] = ray.direction.x; packet.dir_y[k] = ray.direction.y; packet.dir_z[k] = ray.direction.z;
       packet.tfar[k] = kInfinity;
       ++rays;
     }
-    render::HitPacket hits;
     scene.tracer().intersect_packet(packet, hits);
     for (int lane = 0; lane < render::kPacketSize; ++lane) {
       const auto k = static_cast<std::size_t>(lane);
       if (packet.valid[k] == 0 || hits.instance[k] < 0) continue;
       const glm::vec3 direction(packet.dir_x[k], packet.dir_y[k], packet.dir_z[k]);
-      const float length = glm::length(hits.world_normal[k]);
-      const float shade = length > 0.0f ? std::abs(glm::dot(hits.world_normal[k], direction)) / length : 0.0f;
+      const glm::vec3& n = hits.world_normal[k];
+      const float length2 = glm::dot(n, n);
+      const float shade = length2 > 0.0f ? std::abs(glm::dot(n, direction)) / std::sqrt(length2) : 0.0f;
       sums[k] += glm::vec4(shade, shade, shade, 1.0f);
     }
   }
-  for (int lane = 0; lane < render::kPacketSize; ++lane) out[lane] = sums[static_cast<std::size_t>(lane)] / static_cast<float>(spp);
+  const float inverse_spp = 1.0f / static_cast<float>(spp);
+  for (int lane = 0; lane < render::kPacketSize; ++lane) out[lane] = sums[static_cast<std::size_t>(lane)] * inverse_spp;
 }
 
 // Depth, normal and albedo through the pixel centre.

@@ -2,15 +2,23 @@
 
 namespace camanim::render {
 
-SceneGeometry::SceneGeometry(const Scene& scene) : scene_(&scene), instance_count_(scene.meshes.size(), 0) {
-  for (const MeshInstance& instance : scene.instances) ++instance_count_[static_cast<std::size_t>(instance.mesh)];
+SceneGeometry::SceneGeometry(const Scene& scene) : scene_(&scene), instanced_(scene.meshes.size(), false) {
+  std::vector<int> instance_count(scene.meshes.size(), 0);
+  for (const MeshInstance& instance : scene.instances) ++instance_count[static_cast<std::size_t>(instance.mesh)];
+  const bool copies_affordable = scene.instanced_triangle_count() <= kFlattenBudget;
+  for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+    std::size_t triangles = 0;
+    for (const MeshPrimitive& primitive : scene.meshes[m].primitives) triangles += primitive.triangle_count();
+    const bool small = triangles < kSmallMesh && copies_affordable;
+    instanced_[m] = instance_count[m] > 1 && !small;
+  }
   instances_.reserve(scene.instances.size());
   for (const MeshInstance& instance : scene.instances) {
     InstanceShading shading;
     shading.mesh = instance.mesh;
     shading.world_from_object = glm::mat4(instance.world_from_object);
     shading.normal_from_object = glm::mat3(glm::transpose(glm::inverse(glm::dmat3(instance.world_from_object))));
-    shading.flattened = !is_shared(instance.mesh);
+    shading.flattened = !is_instanced(instance.mesh);
     instances_.push_back(shading);
   }
   default_material_.metallic_factor = 1.0f;  // glTF's default material: metallic 1, roughness 1

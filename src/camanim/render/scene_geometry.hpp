@@ -1,5 +1,7 @@
-// How the renderer lays out a Scene for ray tracing: meshes drawn once are
-// flattened into world space, meshes drawn by several nodes become instances.
+// How the renderer lays out a Scene for ray tracing: a mesh drawn by several
+// nodes is built once and drawn through Embree instances, except small meshes
+// (under kSmallMesh triangles) in scenes that stay within kFlattenBudget, which
+// are copied into world space: for them two-level traversal costs more than copies.
 // Shading looks hits up here; no Embree types appear.
 #pragma once
 
@@ -32,8 +34,11 @@ class SceneGeometry {
 
   const Scene& scene() const { return *scene_; }
   const std::vector<InstanceShading>& instances() const { return instances_; }
-  // Meshes that need their own BVH (drawn by two or more instances).
-  bool is_shared(int mesh) const { return instance_count_[static_cast<std::size_t>(mesh)] > 1; }
+  // Meshes that get their own BVH and are drawn as instances.
+  bool is_instanced(int mesh) const { return instanced_[static_cast<std::size_t>(mesh)]; }
+
+  static constexpr std::size_t kSmallMesh = 4096;
+  static constexpr std::size_t kFlattenBudget = 4'000'000;
 
   const MeshPrimitive& primitive(const HitTarget& target) const;
   const Material& material(const HitTarget& target) const;  // the glTF default material when none
@@ -42,7 +47,7 @@ class SceneGeometry {
  private:
   const Scene* scene_;
   std::vector<InstanceShading> instances_;
-  std::vector<int> instance_count_;
+  std::vector<bool> instanced_;
   Material default_material_;
 };
 

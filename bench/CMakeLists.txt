@@ -1,0 +1,12 @@
+# camanim_benchmark: timings and peak memory of camanim's rendering on fixed
+# scenes and cameras (bench/README.md). Not a test: it asserts nothing.
+if(CAMANIM_RENDERING)
+  add_executable(camanim_benchmark
+    ${CMAKE_CURRENT_LIST_DIR}/camanim_benchmark.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/generated_scene.cpp)
+  target_compile_features(camanim_benchmark PRIVATE cxx_std_20)
+  target_link_libraries(camanim_benchmark PRIVATE
+    camanim_core CLI11::CLI11 nlohmann_json::nlohmann_json camanim_warnings)
+  target_compile_definitions(camanim_benchmark PRIVATE
+    CAMANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# Primary-ray speed: Embree's tutorial viewer (--shader eyelight) against camanim's
+# eyelight integrator on 2CylinderEngine.glb, same triangles, camera, size and threads.
+# Both sides run back to back in each of --repeats rounds; the best round of each counts.
+#
+#   bench/compare_embree_viewer.sh [--build DIR] [--resolution WxH] [--threads N]
+#                                  [--warmup W] [--frames N] [--repeats R] [--work DIR]
+set -euo pipefail
+
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(dirname "$here")"
+build="${BUILD:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/build}"
+resolution=1280x720
+threads=2
+warmup=4
+frames=16
+repeats=3
+work=/tmp/camanim-bench
+model=/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
+# The camera: a 3/4 view of the engine, +Y up, vertical field of view in degrees.
+position=(700 500 700)
+look_at=(0 -40 0)
+vfov=30
+
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --build) build="$2"; shift 2 ;;
+    --resolution) resolution="$2"; shift 2 ;;
+    --threads) threads="$2"; shift 2 ;;
+    --warmup) warmup="$2"; shift 2 ;;
+    --frames) frames="$2"; shift 2 ;;
+    --repeats) repeats="$2"; shift 2 ;;
+    --work) work="$2"; shift 2 ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    *) echo "compare_embree_viewer.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+width="${resolution%x*}"
+height="${resolution#*x}"
+
+need_package() {  # command package
+  command -v "$1" >/dev/null 2>&1 && return 0
+  local sudo=""; [[ $(id -u) -ne 0 ]] && sudo=sudo
+  echo "installing $2 (for $1)" >&2
+  $sudo apt-get install -y "$2" >/dev/null
+}
+need_package assimp assimp-utils
+need_package oiiotool openimageio-tools
+if ! dpkg -s embree-tools >/dev/null 2>&1; then need_package embree_viewer_missing embree-tools; fi
+viewer="$(dpkg -L embree-tools | grep -E '/bin/(embree_)?viewer$' | head -1)"
+[[ -x "$viewer" ]] || { echo "compare_embree_viewer.sh: no viewer in embree-tools" >&2; exit 2; }
+benchmark="$build/bench/camanim_benchmark"
+camanim="$build/src/app/camanim"
+for binary in "$benchmark" "$camanim"; do
+  [[ -x "$binary" ]] || { echo "compare_embree_viewer.sh: build $binary first (bench/README.md)" >&2; exit 2; }
+done
+
+mkdir -p "$work"
+obj="$work/2CylinderEngine.obj"
+# assimp's OBJ exporter bakes every node's world transform into the vertices and
+# writes one copy per instance, so the OBJ holds the triangles camanim traces.
+[[ -s "$obj" ]] || assimp export "$model" "$obj" >/dev/null
+obj_triangles=$(grep -c '^f ' "$obj")
+camanim_triangles=$("$camanim" info "$model" | sed -n 's/^triangles: [0-9]* unique, \([0-9]*\) instanced$/\1/p')
+obj_bounds=$(awk '/^v /{for(i=2;i<=4;i++){if(!(i in lo)||$i<lo[i])lo[i]=$i;if(!(i in hi)||$i>hi[i])hi[i]=$i}}
+  END{printf "(%.2f, %.2f, %.2f) - (%.2f, %.2f, %.2f)", lo[2],lo[3],lo[4],hi[2],hi[3],hi[4]}' "$obj")
+echo "model     $model"
+echo "triangles obj $obj_triangles, camanim $camanim_triangles (instanced); obj bounds $obj_bounds"
+[[ "$obj_triangles" == "$camanim_triangles" ]] || { echo "compare_embree_viewer.sh: the OBJ's triangles differ" >&2; exit 1; }
+echo "camera    position ${position[*]}, look-at ${look_at[*]}, vfov $vfov (vertical), ${width}x${height}, $threads threads"
+echo "frames    $warmup warm-up + $frames timed per run, $repeats rounds; load: $(uptime | sed 's/.*load average/load average/')"
+
+viewer_args=(-i "$obj" --vp "${position[@]}" --vi "${look_at[@]}" --vu 0 1 0 --fov "$vfov" --righthanded
+             --size "$width" "$height" --threads "$threads" --shader eyelight)
+ratios=()
+best_viewer=0; best_viewer_frame=0; best_camanim=0; best_camanim_frame=0
+max() { awk -v a="$1" -v b="$2" 'BEGIN{print (a > b) ? a : b}'; }
+for round in $(seq 1 "$repeats"); do
+  viewer_out=$("$viewer" "${viewer_args[@]}" --benchmark "$warmup" "$frames" 2>&1)
+  v_avg=$(sed -n 's/^BENCHMARK_RENDER_MRAYPS_AVG \([0-9.]*\)$/\1/p' <<<"$viewer_out")
+  v_max=$(sed -n 's/^BENCHMARK_RENDER_MRAYPS_MAX \([0-9.]*\)$/\1/p' <<<"$viewer_out")
+  camanim_out=$("$benchmark" eyelight "$model" --position "${position[@]}" --look-at "${look_at[@]}" --vfov "$vfov" \
+                --resolution "$resolution" --threads "$threads" --warmup "$warmup" --frames "$frames")
+  c_line=$(grep '^EYELIGHT_MRAYS_PER_S' <<<"$camanim_out")
+  c_mean=$(awk '{print $5}' <<<"$c_line")
+  c_best=$(awk '{print $3}' <<<"$c_line")
+  round_ratio=$(awk -v c="$c_mean" -v v="$v_avg" 'BEGIN{printf "%.2f", c / v}')
+  ratios+=("$round_ratio")
+  printf 'round %d   embree viewer %7.2f Mrays/s mean (best frame %7.2f)   camanim %7.2f Mrays/s mean (best frame %7.2f)   ratio %s\n' \
+         "$round" "$v_avg" "$v_max" "$c_mean" "$c_best" "$round_ratio"
+  best_viewer=$(max "$best_viewer" "$v_avg"); best_viewer_frame=$(max "$best_viewer_frame" "$v_max")
+  best_camanim=$(max "$best_camanim" "$c_mean"); best_camanim_frame=$(max "$best_camanim_frame" "$c_best")
+done
+ratio=$(awk -v c="$best_camanim" -v v="$best_viewer" 'BEGIN{printf "%.2f", c / v}')
+ratio_frame=$(awk -v c="$best_camanim_frame" -v v="$best_viewer_frame" 'BEGIN{printf "%.2f", c / v}')
+verdict=$(awk -v r="$ratio" 'BEGIN{print (r >= 1.5) ? "met" : "MISSED"}')
+echo "best      embree viewer $best_viewer Mrays/s, camanim $best_camanim Mrays/s (means of $frames frames)"
+median_ratio=$(printf '%s\n' "${ratios[@]}" | sort -g | awk '{v[NR]=$1} END{print v[int((NR+1)/2)]}')
+echo "RATIO camanim/embree_viewer $ratio (best of each); per round ${ratios[*]} (median $median_ratio); best single frames $ratio_frame; target >= 1.5: $verdict"
+echo "load after: $(uptime | sed 's/.*load average/load average/')"
+
+# One image from each, to check by eye that they show the same view.
+"$viewer" "${viewer_args[@]}" -o "$work/viewer_eyelight.ppm" >/dev/null 2>&1
+oiiotool "$work/viewer_eyelight.ppm" -o "$work/viewer_eyelight.png"
+"$camanim" render "$model" "$here/engine_camera.json" -o "$work/camanim_eyelight_####.png" --frames 0 \
+  --integrator eyelight --resolution "$resolution" --threads "$threads" --tonemap none --overwrite >/dev/null 2>&1
+echo "images    $work/viewer_eyelight.png $work/camanim_eyelight_0000.png"
