@@ -16,6 +16,9 @@ void add_lint_command(CLI::App& app, CommandAction& action);
 #if CAMANIM_RENDERING
 void add_info_command(CLI::App& app, CommandAction& action);
 void add_render_command(CLI::App& app, CommandAction& action);
+void add_compare_command(CLI::App& app, CommandAction& action);
+void add_regress_command(CLI::App& app, CommandAction& action);
+void add_preview_command(CLI::App& app, CommandAction& action);
 
 #endif
 

@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
 #if CAMANIM_RENDERING
   camanim::app::add_info_command(app, action);
   camanim::app::add_render_command(app, action);
+  camanim::app::add_compare_command(app, action);
+  camanim::app::add_regress_command(app, action);
+  camanim::app::add_preview_command(app, action);
 
 #endif
 

@@ -100,3 +100,36 @@ find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(DEBIAN_PYTHON)
   add_test(NAME schema.paths COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tests/schema/validate_paths.py ${PROJECT_SOURCE_DIR})
 endif()
+
+if(CAMANIM_RENDERING)
+  # Path previews (docs/preview.md).
+  cli_test(preview_help 0 STDOUT "--color-by" ARGS preview --help)
+  cli_test(preview_small 0 STDERR "wrote .*contact_sheet.png" ARGS preview scenes/colonnade.glb paths/flythrough.json
+           -o ${CMAKE_CURRENT_BINARY_DIR}/preview_out --resolution 96x54 --spp 1 --thumbnail-width 32 --sheet-every 96
+           --frames 0 --overwrite)
+  cli_test(preview_outside_view 0 STDERR "warning: overview_camera: the path is entirely outside the view" ARGS preview
+           scenes/colonnade.glb paths/flythrough.json -o ${CMAKE_CURRENT_BINARY_DIR}/preview_away --from 0,2,30
+           --look-at 0,2,60 --resolution 96x54 --spp 1 --no-contact-sheet --overwrite)
+  cli_test(preview_bad_camera 2 ONE_LINE STDERR "--camera: camera 7 does not exist" ARGS preview scenes/colonnade.glb
+           paths/flythrough.json -o ${CMAKE_CURRENT_BINARY_DIR}/preview_bad --camera 7)
+  cli_test(preview_unwritable 2 ONE_LINE STDERR "README.md/out: cannot create the output directory" ARGS preview
+           scenes/colonnade.glb paths/flythrough.json -o README.md/out)
+  cli_test(preview_from_alone 2 STDERR "--from and --look-at go together" ARGS preview scenes/colonnade.glb
+           paths/flythrough.json -o x --from 1,2,3)
+  cli_test(render_overlay_bad 2 STDERR "overlay" ARGS render scenes/colonnade.glb paths/flythrough.json
+           -o "x/frame_####.png" --overlay bogus)
+
+  # Image comparison and regression suites (docs/regress.md).
+  set(reference_frames tests/reference/colonnade-preview)
+  cli_test(compare_help 0 STDOUT "--failpercent" ARGS compare --help)
+  cli_test(regress_help 0 STDOUT "--update" ARGS regress --help)
+  cli_test(compare_identical 0 STDOUT "PASS" ARGS compare ${reference_frames}/frame_0000.png ${reference_frames}/frame_0000.png)
+  cli_test(compare_different 1 STDOUT "FAIL: .* over --fail" ARGS compare ${reference_frames}/frame_0000.png
+           ${reference_frames}/frame_0096.png)
+  cli_test(compare_size_mismatch 2 ONE_LINE STDERR "image sizes differ: 160x90 vs 2x2" ARGS compare
+           ${reference_frames}/frame_0000.png tests/scene/data/rgba8.png)
+  cli_test(compare_unreadable 2 ONE_LINE STDERR "cannot read image" ARGS compare ${reference_frames}/frame_0000.png
+           tests/cli/data/example.json)
+  cli_test(regress_poses_only 0 STDOUT "1 checks, 0 failed" ARGS regress tests/reference/manifest.json --case flythrough-poses)
+  cli_test(regress_unknown_case 2 ONE_LINE STDERR "no case named 'nope'" ARGS regress tests/reference/manifest.json --case nope)
+endif()

@@ -16,6 +16,7 @@
 
 #include "camanim/base/errors.hpp"
 #include "camanim/base/text.hpp"
+#include "camanim/image/canvas.hpp"
 
 namespace camanim {
 namespace fs = std::filesystem;
@@ -235,21 +236,37 @@ void check_size(const std::vector<float>& values, std::size_t pixels, std::size_
   }
 }
 
+// sRGB EOTF, the inverse of srgb_oetf(): overlay colours to linear for EXR.
+float srgb_eotf(float encoded) {
+  const float v = std::clamp(encoded, 0.0f, 1.0f);
+  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
 template <typename Out>
 std::vector<Out> encode_ldr(const std::vector<float>& rgba, std::size_t pixels, int out_channels,
-                            const OutputSettings& settings, bool unassociate) {
+                            const OutputSettings& settings, bool unassociate, const Canvas* overlay = nullptr) {
   constexpr float kMax = static_cast<float>((1u << (8 * sizeof(Out))) - 1u);
   std::vector<Out> out(pixels * static_cast<std::size_t>(out_channels));
   for (std::size_t p = 0; p < pixels; ++p) {
     const float* in = &rgba[4 * p];
-    const float alpha = std::clamp(in[3], 0.0f, 1.0f);
+    float alpha = std::clamp(in[3], 0.0f, 1.0f);
     // PNG/TIFF alpha is unassociated: divide coverage back out of the colour.
     const float scale = unassociate && alpha > 0.0f ? 1.0f / alpha : 1.0f;
     Out* o = &out[p * static_cast<std::size_t>(out_channels)];
-    for (int c = 0; c < 3; ++c) {
-      const float v = display_encode(in[c] * scale, settings.tone_map, settings.exposure_ev);
-      o[c] = static_cast<Out>(std::lround(v * kMax));
+    float display[3];
+    for (int c = 0; c < 3; ++c) display[c] = display_encode(in[c] * scale, settings.tone_map, settings.exposure_ev);
+    if (overlay) {
+      // Premultiplied display-referred "over"; without alpha output the frame is over black.
+      const float* top = &overlay->rgba[4 * p];
+      const float frame_alpha = unassociate ? alpha : 1.0f;
+      const float out_alpha = top[3] + (1.0f - top[3]) * frame_alpha;
+      for (int c = 0; c < 3; ++c) {
+        const float premultiplied = top[c] + (1.0f - top[3]) * display[c] * frame_alpha;
+        display[c] = unassociate ? (out_alpha > 0.0f ? premultiplied / out_alpha : 0.0f) : premultiplied;
+      }
+      if (unassociate) alpha = out_alpha;
     }
+    for (int c = 0; c < 3; ++c) o[c] = static_cast<Out>(std::lround(std::clamp(display[c], 0.0f, 1.0f) * kMax));
     if (out_channels == 4) o[3] = static_cast<Out>(std::lround(alpha * kMax));
   }
   return out;
@@ -393,6 +410,11 @@ float display_encode(float linear, ToneMap tone_map, double exposure_ev) {
 
 WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const OutputSettings& settings,
                         const FrameMetadata& metadata) {
+  return write_frame(file, buffer, settings, metadata, nullptr);
+}
+
+WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const OutputSettings& settings,
+                        const FrameMetadata& metadata, const Canvas* overlay) {
   validate_output_settings(file, settings);
   const FrameFormat format = frame_format(file);
   if (buffer.width <= 0 || buffer.height <= 0) {
@@ -404,6 +426,9 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
   check_size(buffer.depth, pixels, 1, "depth", true);
   check_size(buffer.normal, pixels, 3, "normal", true);
   check_size(buffer.albedo, pixels, 3, "albedo", true);
+  if (overlay && (overlay->width != buffer.width || overlay->height != buffer.height))
+    throw InternalError("write_frame: overlay is " + std::to_string(overlay->width) + "x" + std::to_string(overlay->height) +
+                        ", frame is " + std::to_string(buffer.width) + "x" + std::to_string(buffer.height));
 
   WriteReport report;
   std::vector<float> rgba = buffer.rgba;
@@ -431,8 +456,14 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
     std::vector<float> colour;
     colour.reserve(pixels * (settings.write_alpha ? 4 : 3));
     for (std::size_t p = 0; p < pixels; ++p) {
-      for (int c = 0; c < 3; ++c) colour.push_back(rgba[4 * p + static_cast<std::size_t>(c)] * gain);
-      if (settings.write_alpha) colour.push_back(rgba[4 * p + 3]);
+      const float* top = overlay ? &overlay->rgba[4 * p] : nullptr;
+      const float keep = top ? 1.0f - top[3] : 1.0f;
+      for (int c = 0; c < 3; ++c) {
+        // Overlay colour is premultiplied display-referred: unassociate, linearise, re-associate.
+        const float over = top && top[3] > 0.0f ? srgb_eotf(top[c] / top[3]) * top[3] : 0.0f;
+        colour.push_back(over + keep * rgba[4 * p + static_cast<std::size_t>(c)] * gain);
+      }
+      if (settings.write_alpha) colour.push_back((top ? top[3] : 0.0f) + keep * rgba[4 * p + 3]);
     }
     std::vector<ExrLayer> layers;
     layers.push_back({"", &colour,
@@ -466,10 +497,10 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
 
   const fs::path temporary = pending.add(file);
   if (bits == 16) {
-    const auto pixels16 = encode_ldr<std::uint16_t>(rgba, pixels, channels, settings, alpha);
+    const auto pixels16 = encode_ldr<std::uint16_t>(rgba, pixels, channels, settings, alpha, overlay);
     write_image_file(temporary, file, spec, pixel_type, pixels16.data());
   } else {
-    const auto pixels8 = encode_ldr<std::uint8_t>(rgba, pixels, channels, settings, alpha);
+    const auto pixels8 = encode_ldr<std::uint8_t>(rgba, pixels, channels, settings, alpha, overlay);
     write_image_file(temporary, file, spec, pixel_type, pixels8.data());
   }
   pending.commit();

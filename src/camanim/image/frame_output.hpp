@@ -24,6 +24,8 @@
 
 namespace camanim {
 
+struct Canvas;  // image/canvas.hpp
+
 // One rendered frame, row 0 at the top, pixels left to right.
 // rgba is associated ("premultiplied") alpha: a pixel half covered by a surface
 // of colour c over nothing holds (c/2, 0.5), as a box-filtered renderer with a
@@ -114,6 +116,14 @@ struct WriteReport {
 // InternalError when buffer sizes disagree with width x height.
 WriteReport write_frame(const std::filesystem::path& file, const FrameBuffer& buffer,
                         const OutputSettings& settings, const FrameMetadata& metadata);
+
+// Same, with `overlay` (a display-referred canvas of the frame's size, e.g. a
+// path overlay; nullptr = none) composited over the frame after the display
+// transform, so overlay colours are exact in 8/16-bit files. EXR frames get the
+// overlay converted to linear (sRGB EOTF) and composited over the exposed
+// linear colour. Throws InternalError when the canvas size differs.
+WriteReport write_frame(const std::filesystem::path& file, const FrameBuffer& buffer,
+                        const OutputSettings& settings, const FrameMetadata& metadata, const Canvas* overlay);
 
 // The camanim:* header entries of a frame written by write_frame() (plus
 // "Software"), all as text; empty when the file is missing or unreadable.

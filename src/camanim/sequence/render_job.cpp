@@ -1,6 +1,7 @@
 #include "camanim/sequence/render_job.hpp"
 
 #include <chrono>
+#include <future>
 #include <iostream>
 #include <sstream>
 
@@ -135,6 +136,8 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   inputs.add(settings_text);
 
   ProgressReporter progress(static_cast<int>(frames.size()), log, log_is_terminal);
+  // Frame N is written (PNG compression is single-threaded) while frame N + 1 renders.
+  std::future<double> pending_write;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const int frame = frames[i];
     const PathSample sample = shot.sample(frame);
@@ -155,21 +158,27 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
       continue;
     }
     FrameStats stats;
-    const FrameBuffer buffer = render_frame(render_scene, camera, settings, frame, &stats);
-    const auto write_start = Clock::now();
-    const std::optional<Canvas> overlay =
-        job.overlay_path ? std::optional(draw_frame_overlay(camera, path, shot, frame, &render_scene.tracer())) : std::nullopt;
-    const WriteReport written = write_frame(file, buffer, job.output, shot_frame_metadata(sample, fingerprint.hex(), settings_text),
-                                            overlay ? &*overlay : nullptr);
-    report.write_seconds += seconds_since(write_start);
-    if (stats.nonfinite_samples > 0 || written.nonfinite_values > 0)
+    FrameBuffer buffer = render_frame(render_scene, camera, settings, frame, &stats);
+    if (stats.nonfinite_samples > 0)
       log << "camanim: warning: " << file.string() << ": " << stats.nonfinite_samples
           << " non-finite samples were zeroed\n";
+    // The previous frame's file must be complete before this one is handed over, so
+    // at most one write overlaps rendering and errors surface one frame late at most.
+    if (pending_write.valid()) report.write_seconds += pending_write.get();
+    std::optional<Canvas> overlay;
+    if (job.overlay_path) overlay = draw_frame_overlay(camera, path, shot, frame, &render_scene.tracer());
+    pending_write = std::async(std::launch::async, [&job, file, metadata = shot_frame_metadata(sample, fingerprint.hex(), settings_text),
+                                                    buffer = std::move(buffer), overlay = std::move(overlay)] {
+      const auto write_start = Clock::now();
+      write_frame(file, buffer, job.output, metadata, overlay ? &*overlay : nullptr);
+      return seconds_since(write_start);
+    });
     report.render_seconds += stats.seconds;
     report.rays += stats.rays;
     ++report.frames_rendered;
     progress.frame_done(static_cast<int>(i), frame, stats.seconds, static_cast<double>(stats.rays));
   }
+  if (pending_write.valid()) report.write_seconds += pending_write.get();
   if (!job.pixel) progress.finish();
   report.total_seconds = seconds_since(start);
   return report;

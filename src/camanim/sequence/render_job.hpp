@@ -7,8 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "camanim/camera/frame_camera.hpp"
 #include "camanim/image/frame_output.hpp"
 #include "camanim/render/render_settings.hpp"
+#include "camanim/sequence/shot.hpp"
 
 namespace camanim {
 
@@ -25,6 +27,7 @@ struct RenderJob {
   int threads = 0;  // 0 = all cores
   bool skip_existing = false;  // keep frames whose fingerprint matches
   bool overwrite = false;      // replace existing frames
+  bool overlay_path = false;   // --overlay path: draw the upcoming path, next keys and a frame stamp in
   std::optional<std::pair<int, int>> pixel;  // print this pixel only; write nothing
 };
 
@@ -45,5 +48,12 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
 
 // The settings as one line of text (part of each frame's fingerprint and header).
 std::string describe_settings(const RenderJob& job, int width, int height);
+
+// The camera of one frame of a shot: the sampled pose at width x height, with the
+// path's thin lens (also used by `camanim regress`).
+FrameCamera shot_frame_camera(const CameraPath& path, const PathSample& sample, int width, int height);
+
+// The header entries of a rendered frame (docs/output.md, "Metadata").
+FrameMetadata shot_frame_metadata(const PathSample& sample, const std::string& fingerprint, const std::string& settings);
 
 }  // namespace camanim

@@ -1,0 +1,211 @@
+#include "camanim/overlay/preview_job.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+
+#include "camanim/base/errors.hpp"
+#include "camanim/overlay/contact_sheet.hpp"
+#include "camanim/overlay/path_overlay.hpp"
+#include "camanim/overlay/projection.hpp"
+#include "camanim/render/renderer.hpp"
+#include "camanim/scene/gltf_loader.hpp"
+#include "camanim/sequence/frame_list.hpp"
+
+namespace camanim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct View {
+  std::string name;  // file part and caption
+  FrameCamera camera;
+};
+
+void check_size(int width, int height, const char* option) {
+  if (width < 16 || height < 16 || width > 16384 || height > 16384)
+    throw InputError(located_message("", option, std::to_string(width) + "x" + std::to_string(height) + " is not a usable image size"));
+}
+
+// Fails before any rendering when OUT cannot hold files (not a directory, no permission).
+void prepare_output_directory(const fs::path& directory) {
+  std::error_code error;
+  fs::create_directories(directory, error);
+  if (error || !fs::is_directory(directory))
+    throw OutputError(located_message(directory.string(), "", "cannot create the output directory" +
+                                                                  (error ? ": " + error.message() : std::string())));
+  const fs::path probe = directory / (".camanim-probe-" + std::to_string(::getpid()));
+  { std::ofstream out(probe); if (!out) throw OutputError(located_message(directory.string(), "", "cannot write files in the output directory")); }
+  fs::remove(probe, error);
+}
+
+// Every point an automatic overview must show: the path, the look-at targets,
+// and the scene around them. Scenes often have a ground plane or sky dome far
+// larger than the shot, so the scene counts only within a margin round the
+// path (10% of the path's extent, at least 2 units): the path stays large.
+std::vector<glm::dvec3> framed_points(const CameraPath& path, const PathPlot& plot, const Scene& scene) {
+  std::vector<glm::dvec3> points;
+  for (const PlotSample& sample : plot.samples) points.push_back(sample.position);
+  for (const PathKeyframe& key : path.keyframes)
+    if (key.look_at) points.push_back(*key.look_at);
+  if (scene.world_bounds.empty()) return points;
+  Bounds around;
+  for (const glm::dvec3& p : points) around.extend(p);
+  const double margin = std::max(2.0, 0.1 * glm::length(around.upper - around.lower));
+  Bounds nearby{glm::max(scene.world_bounds.lower, around.lower - margin), glm::min(scene.world_bounds.upper, around.upper + margin)};
+  if (!nearby.empty() && nearby.lower.y <= nearby.upper.y && nearby.lower.z <= nearby.upper.z)
+    for (const glm::dvec3& corner : box_corners(nearby)) points.push_back(corner);
+  return points;
+}
+
+std::vector<View> choose_views(const PreviewJob& job, const Scene& scene, const std::vector<glm::dvec3>& framed) {
+  if (job.scene_camera) {
+    const int index = *job.scene_camera;
+    if (index < 0 || index >= static_cast<int>(scene.cameras.size()))
+      throw InputError(located_message(scene.source, "--camera", "camera " + std::to_string(index) + " does not exist (the scene has " +
+                                                                      std::to_string(scene.cameras.size()) + ")"));
+    return {{"camera", scene_camera_view(scene.cameras[static_cast<std::size_t>(index)], job.width, job.height)}};
+  }
+  if (job.from_look_at)
+    return {{"camera", look_at_camera(job.from_look_at->first, job.from_look_at->second, job.vfov_degrees, job.width, job.height)}};
+  std::vector<View> views;
+  for (const OverviewView view : job.views)
+    views.push_back({std::string(to_string(view)), frame_overview(view, framed, job.width, job.height)});
+  return views;
+}
+
+FrameMetadata view_metadata(const FrameCamera& camera, int frame, double time, const std::string& settings) {
+  FrameMetadata metadata;
+  metadata.frame = frame;
+  metadata.time = time;
+  metadata.position = {camera.origin.x, camera.origin.y, camera.origin.z};
+  metadata.settings = settings;
+  return metadata;
+}
+
+void warn(PreviewReport& report, std::ostream& log, const std::string& message) {
+  log << "camanim: warning: " << message << '\n';
+  report.warnings.push_back(message);
+}
+
+}  // namespace
+
+std::vector<fs::path> preview_outputs(const PreviewJob& job, const std::vector<int>& frames) {
+  std::vector<fs::path> files;
+  if (job.scene_camera || job.from_look_at) {
+    files.push_back(job.output_dir / "overview_camera.png");
+  } else {
+    for (const OverviewView view : job.views) files.push_back(job.output_dir / ("overview_" + std::string(to_string(view)) + ".png"));
+  }
+  for (const int frame : frames) files.push_back(frame_output_path((job.output_dir / "frame_####.png").string(), frame));
+  if (job.contact_sheet) files.push_back(job.output_dir / "contact_sheet.png");
+  return files;
+}
+
+PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log) {
+  const auto start = Clock::now();
+  PreviewReport report;
+
+  // Load and validate everything before rendering anything.
+  const CameraPath path = load_path_file(job.path_file);
+  for (const std::string& warning : path.warnings) warn(report, log, warning);
+  const Shot shot(path);
+  const std::vector<int> frames = job.frames.empty() ? std::vector<int>{} : parse_frame_list(job.frames, shot.frame_count());
+  check_size(job.width, job.height, "--resolution");
+  if (job.thumbnail_width < 16 || job.thumbnail_width > 4096)
+    throw InputError(located_message("", "--thumbnail-width", "must be in [16, 4096]"));
+  if (!job.overwrite)
+    for (const fs::path& file : preview_outputs(job, frames))
+      if (fs::exists(file)) throw InputError(located_message(file.string(), "", "exists; pass --overwrite to replace it"));
+  GltfLoadOptions load_options;
+  load_options.scene_index = job.scene_index;
+  load_options.lenient = job.lenient;
+  const Scene scene = load_gltf(job.scene_file, load_options);
+  for (const std::string& warning : scene.warnings) warn(report, log, warning);
+  const PathPlot plot = plot_path(path, shot);
+  if (plot.degenerate)
+    warn(report, log, located_message(path.source, "", "the camera never moves (the path has zero length): it is drawn as one point"));
+  const std::vector<glm::dvec3> framed = framed_points(path, plot, scene);
+  const std::vector<View> views = choose_views(job, scene, framed);
+  prepare_output_directory(job.output_dir);
+
+  // Build the acceleration structure once.
+  const ThreadLimit thread_limit(job.threads);
+  RenderSettings settings;
+  settings.integrator = Integrator::preview;
+  settings.spp = job.spp;
+  settings.width = job.width;
+  settings.height = job.height;
+  const RenderScene render_scene(scene, settings);
+  OutputSettings output;
+  output.write_alpha = false;
+  const std::string settings_text = "camanim preview integrator=preview spp=" + std::to_string(settings.samples_per_pixel());
+  auto write = [&](const fs::path& file, const FrameBuffer& image, const Canvas& overlay, const FrameMetadata& metadata) {
+    write_frame(file, image, output, metadata, &overlay);
+    report.files.push_back(file);
+    log << "camanim: wrote " << file.string() << '\n';
+  };
+
+  // Overviews: render the view, decide visibility by rays from it, draw, write.
+  Bounds extent;
+  for (const glm::dvec3& p : framed) extent.extend(p);
+  OverviewOverlayOptions overlay_options;
+  overlay_options.colour_by = job.colour_by;
+  overlay_options.frustum_every = job.frustum_every;
+  overlay_options.frustum_depth = 0.03 * glm::length(extent.upper - extent.lower);
+  const std::vector<std::string> shot_caption =
+      describe_shot(job.scene_file.filename().string(), job.path_file.filename().string(), shot, plot);
+  for (const View& view : views) {
+    const FrameBuffer image = render_frame(render_scene, view.camera, settings, 0);
+    std::size_t inside = 0;
+    for (const PlotSample& sample : plot.samples) inside += in_view(view.camera, sample.position) ? 1 : 0;
+    if (inside == 0) warn(report, log, "overview_" + view.name + ": the path is entirely outside the view");
+    overlay_options.caption = shot_caption;
+    overlay_options.caption.front() += "  |  " + view.name + " view";
+    const Canvas overlay = draw_overview_overlay(view.camera, path, shot, plot,
+                                                 path_visibility(render_scene.tracer(), view.camera, plot), overlay_options);
+    write(job.output_dir / ("overview_" + view.name + ".png"), image, overlay,
+          view_metadata(view.camera, 0, 0.0, settings_text + " view=" + view.name));
+  }
+
+  // Frame overlays, at the path's resolution, from each frame's own camera.
+  RenderSettings frame_settings = settings;
+  frame_settings.width = path.width;
+  frame_settings.height = path.height;
+  for (const int frame : frames) {
+    const PathSample sample = shot.sample(frame);
+    const FrameCamera camera = make_frame_camera(sample.pose, path.width, path.height);
+    const FrameBuffer image = render_frame(render_scene, camera, frame_settings, frame);
+    const Canvas overlay = draw_frame_overlay(camera, path, shot, frame, &render_scene.tracer());
+    write(frame_output_path((job.output_dir / "frame_####.png").string(), frame), image, overlay,
+          view_metadata(camera, frame, sample.time, settings_text));
+  }
+
+  // Contact sheet of every Nth frame.
+  if (job.contact_sheet) {
+    ContactSheetLayout layout;
+    layout.columns = job.sheet_columns;
+    layout.tile_width = job.thumbnail_width;
+    layout.tile_height = std::max(1, static_cast<int>(std::lround(job.thumbnail_width * static_cast<double>(path.height) / path.width)));
+    layout.font_size = std::max(12, job.thumbnail_width / 22);
+    RenderSettings tile_settings = settings;
+    tile_settings.width = layout.tile_width;
+    tile_settings.height = layout.tile_height;
+    auto thumbnail = [&](int frame) {
+      return render_frame(render_scene, make_frame_camera(shot.sample(frame).pose, layout.tile_width, layout.tile_height),
+                          tile_settings, frame);
+    };
+    const ContactSheet sheet = build_contact_sheet(contact_sheet_frames(shot.frame_count(), job.sheet_every), thumbnail,
+                                                   [&](int frame) { return frame / shot.fps(); }, layout, shot_caption);
+    write(job.output_dir / "contact_sheet.png", sheet.image, sheet.labels, view_metadata(FrameCamera{}, 0, 0.0, settings_text));
+  }
+  report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return report;
+}
+
+}  // namespace camanim

@@ -1,0 +1,57 @@
+// `camanim preview` as a library call: overview images of a shot with its path
+// drawn over the scene, frame overlays and a contact sheet, written to a directory.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "camanim/overlay/overview.hpp"
+#include "camanim/overlay/path_plot.hpp"
+
+namespace camanim {
+
+struct PreviewJob {
+  std::filesystem::path scene_file;
+  std::filesystem::path path_file;
+  std::filesystem::path output_dir;  // OUT: every file goes inside (names in docs/preview.md)
+  std::vector<OverviewView> views{OverviewView::top, OverviewView::side, OverviewView::three_quarter};
+  std::optional<int> scene_camera;  // --camera N: one view from the scene's glTF camera N instead
+  std::optional<std::pair<glm::dvec3, glm::dvec3>> from_look_at;  // --from/--look-at: one view instead
+  double vfov_degrees = 50.0;  // of the --from view
+  int width = 1280, height = 720;  // overview images
+  int spp = 0;                     // 0 = the preview integrator's default
+  ColourBy colour_by = ColourBy::speed;
+  int frustum_every = 24;  // frames; 0 = frusta at keys only
+  std::string frames;      // frames to render with a frame overlay; empty = none
+  bool contact_sheet = true;
+  int sheet_every = 0;     // 0 = about 24 thumbnails
+  int sheet_columns = 6;
+  int thumbnail_width = 320;
+  bool overwrite = false;
+  int threads = 0;
+  int scene_index = -1;
+  bool lenient = false;
+};
+
+struct PreviewReport {
+  std::vector<std::filesystem::path> files;  // written, in order
+  std::vector<std::string> warnings;         // also printed to the log
+  double seconds = 0.0;
+};
+
+// The files a job writes, in order: overview_<view>.png (or overview_camera.png
+// for --camera / --from), frame_####.png for each requested frame, contact_sheet.png.
+std::vector<std::filesystem::path> preview_outputs(const PreviewJob& job, const std::vector<int>& frames);
+
+// Runs the job. Bad inputs (files, options, existing outputs without
+// overwrite) throw InputError before anything is rendered; an output that
+// cannot be written throws OutputError. Warnings and progress go to `log`.
+PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log);
+
+}  // namespace camanim

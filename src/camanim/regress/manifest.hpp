@@ -1,0 +1,72 @@
+// Regression manifests (docs/regress.md): the JSON list of cases that
+// `camanim regress` renders and compares with reference frames and pose goldens.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "camanim/image/compare.hpp"
+#include "camanim/image/frame_output.hpp"
+#include "camanim/render/render_settings.hpp"
+
+namespace camanim {
+
+// Statistical comparison for noisy frames (docs/regress.md, "Statistical mode").
+struct StatisticalSettings {
+  int block = 16;                        // block edge, pixels
+  int batches = 4;                       // independent renders of spp / batches samples each
+  double alpha = 1e-3;                   // false-positive rate per frame (Bonferroni over blocks and channels)
+  double sigma_floor = 1e-3;             // added to each block's standard error, linear units
+  std::optional<std::uint64_t> reference_seed;  // seed of references written by --update (default: the case's)
+};
+
+// A golden `camanim sample` export (JSON Lines) of the case's path.
+struct PoseGolden {
+  std::filesystem::path file;
+  std::optional<double> fps;           // as `camanim sample --fps`; default: the path's
+  double position_tolerance = 1e-6;    // units (metres)
+  double orientation_tolerance = 1e-4;  // degrees; also bounds the vfov change
+};
+
+struct RegressCase {
+  std::string name;                     // unique; [A-Za-z0-9_.-]
+  std::filesystem::path scene;          // empty: a pose-only case
+  std::filesystem::path path;
+  std::string frames;                   // Blender-style list, as --frames
+  std::optional<int> width, height;     // default: the path's resolution
+  RenderSettings settings;              // integrator, spp, seed, bounces, environment
+  OutputSettings output;                // tone map and exposure of the 8-bit frames
+  int scene_index = -1;
+  int threads = 0;                      // 0 = all cores; never changes the pixels
+  CompareThresholds thresholds;
+  float diff_scale = 16.0f;             // amplification of diff images
+  std::filesystem::path reference;      // folder of reference frames frame_####.png
+  std::optional<StatisticalSettings> statistical;
+  std::optional<PoseGolden> poses;
+
+  bool renders() const { return !scene.empty(); }
+};
+
+struct Manifest {
+  std::filesystem::path file;
+  std::string description;
+  std::vector<RegressCase> cases;
+};
+
+// Reads and validates a manifest. Relative paths inside it are taken relative to
+// the manifest's folder (absolute paths are kept). A case inherits every field of
+// the top-level "defaults" object that it does not set itself (objects are
+// merged field by field). Throws InputError "file: cases[i].field: problem" for
+// malformed JSON, unknown fields (with a suggestion), bad values and duplicate names.
+Manifest load_manifest(const std::filesystem::path& file);
+
+// The reference file of a frame: <reference>/frame_0007.png.
+std::filesystem::path reference_frame_path(const RegressCase& regress_case, int frame);
+
+// Sidecar of a statistical reference: <reference>/frame_0007.blocks.json.
+std::filesystem::path reference_blocks_path(const RegressCase& regress_case, int frame);
+
+}  // namespace camanim

@@ -1,0 +1,159 @@
+// `camanim preview` as a library call on the default scene at tiny sizes:
+// the files it writes, and bad input (a path outside the view, a path of one
+// point, outputs that exist or cannot be written).
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "camanim/base/errors.hpp"
+#include "camanim/overlay/path_plot.hpp"
+#include "camanim/overlay/preview_job.hpp"
+
+using namespace camanim;
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+class TempDir {
+ public:
+  TempDir() {
+    static std::atomic<int> counter{0};
+    path_ = fs::temp_directory_path() / ("camanim-test-preview-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+PreviewJob small_job(const fs::path& out) {
+  PreviewJob job;
+  job.scene_file = fs::path(CAMANIM_SOURCE_DIR) / "scenes" / "colonnade.glb";
+  job.path_file = fs::path(CAMANIM_SOURCE_DIR) / "paths" / "flythrough.json";
+  job.output_dir = out;
+  job.width = 96;
+  job.height = 54;
+  job.spp = 1;
+  job.thumbnail_width = 32;
+  job.sheet_every = 96;
+  return job;
+}
+
+fs::path write_text(const fs::path& file, const std::string& text) {
+  std::ofstream(file) << text;
+  return file;
+}
+
+}  // namespace
+
+TEST_CASE("overlay: preview writes the overviews, frame overlays and contact sheet it documents") {
+  TempDir dir;
+  PreviewJob job = small_job(dir / "out");
+  job.frames = "0,100";
+  std::ostringstream log;
+  const PreviewReport report = run_preview_job(job, log);
+  const std::vector<fs::path> expected = {dir / "out" / "overview_top.png", dir / "out" / "overview_side.png",
+                                          dir / "out" / "overview_three_quarter.png", dir / "out" / "frame_0000.png",
+                                          dir / "out" / "frame_0100.png", dir / "out" / "contact_sheet.png"};
+  CHECK(report.files == expected);
+  for (const fs::path& file : expected) CHECK(fs::file_size(file) > 0);
+  CHECK(report.warnings.empty());
+
+  // Never overwritten unasked: the existing files are an error before any work.
+  CHECK_THROWS_WITH(run_preview_job(job, log), Contains("exists; pass --overwrite"));
+  job.overwrite = true;
+  job.frames.clear();
+  job.contact_sheet = false;
+  job.views = {OverviewView::top};
+  CHECK(run_preview_job(job, log).files.size() == 1);
+}
+
+TEST_CASE("overlay: preview warns when the path is entirely outside the view") {
+  TempDir dir;
+  PreviewJob job = small_job(dir / "out");
+  job.contact_sheet = false;
+  job.from_look_at = std::pair{glm::dvec3(0.0, 2.0, 30.0), glm::dvec3(0.0, 2.0, 60.0)};  // looking away from the colonnade
+  std::ostringstream log;
+  const PreviewReport report = run_preview_job(job, log);
+  REQUIRE(report.warnings.size() == 1);
+  CHECK_THAT(report.warnings[0], Contains("entirely outside the view"));
+  CHECK_THAT(log.str(), Contains("camanim: warning: overview_camera"));
+  CHECK(fs::exists(dir / "out" / "overview_camera.png"));
+}
+
+TEST_CASE("overlay: a path that never moves is drawn as one point, with a warning") {
+  TempDir dir;
+  const fs::path path_file = write_text(dir / "still.json", R"({"keyframes": [
+      {"time": 0, "position": [0, 1.7, 10], "look_at": [0, 1.5, 0]},
+      {"time": 2, "position": [0, 1.7, 10], "look_at": [2, 1.5, 0]}]})");
+  PreviewJob job = small_job(dir / "out");
+  job.path_file = path_file;
+  job.frames = std::string(1, '0');  // not = "0": GCC 12 warns (-Wrestrict, a false positive)
+  std::ostringstream log;
+  const PreviewReport report = run_preview_job(job, log);
+  REQUIRE(report.warnings.size() == 1);
+  CHECK_THAT(report.warnings[0], Contains("still.json") && Contains("zero length"));
+  CHECK(report.files.size() == 5);
+
+  const CameraPath path = load_path_file(path_file);
+  const Shot shot(path);
+  const PathPlot plot = plot_path(path, shot);
+  CHECK(plot.degenerate);
+  CHECK(plot.length < 1e-9);
+  CHECK(plot.keys.size() == 2);
+  CHECK(plot.keys[1].shot_time == Approx(2.0));
+}
+
+TEST_CASE("overlay: preview reports outputs it cannot write and bad options") {
+  TempDir dir;
+  std::ostringstream log;
+  SECTION("an output directory below a regular file is an OutputError, before rendering") {
+    write_text(dir / "blocker", "not a directory");
+    PreviewJob job = small_job(dir / "blocker" / "out");
+    CHECK_THROWS_AS(run_preview_job(job, log), OutputError);
+  }
+  SECTION("a scene camera that does not exist") {
+    PreviewJob job = small_job(dir / "out");
+    job.scene_camera = 99;
+    CHECK_THROWS_WITH(run_preview_job(job, log), Contains("--camera") && Contains("does not exist"));
+    CHECK_FALSE(fs::exists(dir / "out"));
+  }
+  SECTION("a frame list beyond the shot") {
+    PreviewJob job = small_job(dir / "out");
+    job.frames = "100000";
+    CHECK_THROWS_AS(run_preview_job(job, log), InputError);
+  }
+  SECTION("--from equal to --look-at") {
+    PreviewJob job = small_job(dir / "out");
+    job.from_look_at = std::pair{glm::dvec3(1.0), glm::dvec3(1.0)};
+    CHECK_THROWS_WITH(run_preview_job(job, log), Contains("--look-at"));
+  }
+}
+
+TEST_CASE("overlay: keys are placed at the shot time the camera passes them") {
+  // Constant-speed timing moves key passes away from the keys' own times.
+  const CameraPath path = load_path_file(fs::path(CAMANIM_SOURCE_DIR) / "paths" / "flythrough.json");
+  const Shot shot(path);
+  const PathPlot plot = plot_path(path, shot);
+  REQUIRE(plot.keys.size() == path.keyframes.size());
+  for (const KeyPass& key : plot.keys) {
+    const PathSample sample = shot.sample_at_time(shot.track().begin_time() + key.shot_time);
+    CHECK(glm::length(sample.pose.position - key.position) < 1e-6);
+  }
+  CHECK(plot.keys.front().shot_time == Approx(0.0));
+  CHECK(plot.keys.back().shot_time == Approx(plot.duration));
+}
