@@ -63,7 +63,6 @@ TEST_CASE("bsdf: a white dielectric reflects all the light it receives, at any a
       INFO("roughness " << roughness << " theta " << theta);
       REQUIRE(albedo.x == Approx(1.0).margin(0.01));
     }
-  const GltfBsdf bsdf{glm::vec3(1.0f), 0.0f, 1.0f};
   const GltfBsdf black{glm::vec3(0.0f), 0.0f, 1.0f};
   REQUIRE(albedo_uniform(black, direction_from_angle(0.3f)).x < 0.06f);  // only the 4% specular layer
 }
@@ -139,4 +138,24 @@ TEST_CASE("sampling: random streams depend only on seed, frame, pixel and sample
   REQUIRE(first == b.next_float());
   REQUIRE(first != c.next_float());
   REQUIRE(sample_rng(1, 2, 3, 4, 5).next_float() != sample_rng(1, 2, 4, 3, 5).next_float());  // x and y not symmetric
+}
+
+TEST_CASE("bsdf: the per-point ShadingBsdf gives exactly GltfBsdf's values", "[bsdf]") {
+  Pcg32 rng(3, 9);
+  for (int trial = 0; trial < 500; ++trial) {
+    const GltfBsdf bsdf{glm::vec3(rng.next_float(), rng.next_float(), rng.next_float()), rng.next_float(),
+                        rng.next_float()};
+    const glm::vec3 wo = sample_cosine_hemisphere(rng.next_2d());
+    const glm::vec3 wi = sample_cosine_hemisphere(rng.next_2d());
+    const ShadingBsdf at_point(bsdf, wo);
+    const ShadingBsdf::Evaluation evaluation = at_point.evaluate(wi);
+    REQUIRE(evaluation.f_cos.x == Approx(bsdf.eval_cos(wo, wi).x).epsilon(1e-5).margin(1e-7));
+    REQUIRE(evaluation.f_cos.z == Approx(bsdf.eval_cos(wo, wi).z).epsilon(1e-5).margin(1e-7));
+    REQUIRE(evaluation.pdf == Approx(bsdf.pdf(wo, wi)).epsilon(1e-5).margin(1e-7));
+    const float u = rng.next_float();
+    const glm::vec2 u2 = rng.next_2d();
+    const GltfBsdf::Sample a = at_point.sample(u, u2), b = bsdf.sample(wo, u, u2);
+    REQUIRE(a.wi == b.wi);
+    REQUIRE(a.pdf == Approx(b.pdf).epsilon(1e-5).margin(1e-7));
+  }
 }

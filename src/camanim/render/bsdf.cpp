@@ -176,4 +176,45 @@ GltfBsdf::Sample GltfBsdf::sample(const glm::vec3& wo, float u_lobe, glm::vec2 u
   return result;
 }
 
+ShadingBsdf::ShadingBsdf(const GltfBsdf& bsdf, const glm::vec3& wo)
+    : bsdf_(bsdf),
+      wo_(wo),
+      alpha_(bsdf.alpha()),
+      p_specular_(wo.z > 0.0f ? bsdf.specular_probability(wo) : 0.0f),
+      diffuse_out_((1.0f - dielectric_albedo().albedo(bsdf.roughness, wo.z)) /
+                   (1.0f - dielectric_albedo().mean(bsdf.roughness))),
+      g1_out_(ggx_g1(wo, alpha_)) {}
+
+ShadingBsdf::Evaluation ShadingBsdf::evaluate(const glm::vec3& wi) const {
+  Evaluation result;
+  if (wo_.z <= 0.0f || wi.z <= 0.0f) return result;
+  const glm::vec3 h = glm::normalize(wo_ + wi);
+  const float wo_h = glm::dot(wo_, h);
+  const float distribution = ggx_distribution(h.z, alpha_);
+  const float specular_shape = distribution * smith_visibility(wo_.z, wi.z, alpha_);
+  const glm::vec3 metal = schlick(bsdf_.base_color, wo_h) * specular_shape;
+  const float diffuse_weight = diffuse_out_ * (1.0f - dielectric_albedo().albedo(bsdf_.roughness, wi.z));
+  const glm::vec3 dielectric =
+      bsdf_.base_color * (kInvPi * diffuse_weight) + schlick(glm::vec3(0.04f), wo_h) * specular_shape;
+  result.f_cos = glm::mix(dielectric, metal, bsdf_.metallic) * wi.z;
+  const float specular_pdf = wo_h > 0.0f ? g1_out_ * distribution / (4.0f * wo_.z) : 0.0f;
+  result.pdf = p_specular_ * specular_pdf + (1.0f - p_specular_) * wi.z * kInvPi;
+  return result;
+}
+
+GltfBsdf::Sample ShadingBsdf::sample(float u_lobe, glm::vec2 u2) const {
+  GltfBsdf::Sample result;
+  if (wo_.z <= 0.0f) return result;
+  if (u_lobe < p_specular_) {
+    result.wi = glm::reflect(-wo_, sample_ggx_visible_normal(wo_, alpha_, u2));
+  } else {
+    result.wi = sample_cosine_hemisphere(u2);
+  }
+  if (result.wi.z <= 0.0f) return result;
+  const Evaluation evaluation = evaluate(result.wi);
+  result.pdf = evaluation.pdf;
+  if (result.pdf > 0.0f) result.weight = evaluation.f_cos / result.pdf;
+  return result;
+}
+
 }  // namespace camanim::render

@@ -31,8 +31,30 @@ struct GltfBsdf {
   // u_lobe picks diffuse or specular; u2 samples within the lobe (GGX visible normals).
   Sample sample(const glm::vec3& wo, float u_lobe, glm::vec2 u2) const;
 
- private:
   float specular_probability(const glm::vec3& wo) const;
+};
+
+// The BSDF at one shading point seen from one direction wo: everything that depends
+// only on wo is computed once, so the several evaluations of next-event estimation
+// and BSDF sampling share it. Same values as GltfBsdf.
+class ShadingBsdf {
+ public:
+  ShadingBsdf(const GltfBsdf& bsdf, const glm::vec3& wo);
+
+  struct Evaluation {
+    glm::vec3 f_cos{0.0f};
+    float pdf = 0.0f;
+  };
+  Evaluation evaluate(const glm::vec3& wi) const;
+  GltfBsdf::Sample sample(float u_lobe, glm::vec2 u2) const;
+
+ private:
+  GltfBsdf bsdf_;
+  glm::vec3 wo_;
+  float alpha_;
+  float p_specular_;
+  float diffuse_out_;  // (1 - E(wo)) / (1 - E_avg)
+  float g1_out_;
 };
 
 // GGX normal distribution D(h) for alpha, h in the local frame.

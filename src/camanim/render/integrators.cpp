@@ -29,14 +29,14 @@ bool visible(const RenderScene& scene, const glm::vec3& origin, const LightSampl
 }
 
 // Direct light from every punctual light (delta lights: no MIS needed).
-glm::vec3 punctual_light(const RenderScene& scene, const SurfacePoint& surface, const GltfBsdf& bsdf,
-                         const Frame& frame, const glm::vec3& wo, const glm::vec3& origin, std::uint64_t& rays) {
+glm::vec3 punctual_light(const RenderScene& scene, const SurfacePoint& surface, const ShadingBsdf& bsdf,
+                         const Frame& frame, const glm::vec3& origin, std::uint64_t& rays) {
   glm::vec3 sum(0.0f);
   for (const PunctualLight& light : scene.lights().punctual()) {
     const LightSample sample = scene.lights().sample_punctual(light, surface.position);
     if (max_component(sample.contribution) <= 0.0f) continue;
     if (glm::dot(sample.direction, surface.geometric_normal) <= 0.0f) continue;
-    const glm::vec3 f = bsdf.eval_cos(wo, frame.to_local(sample.direction));
+    const glm::vec3 f = bsdf.evaluate(frame.to_local(sample.direction)).f_cos;
     if (max_component(f) <= 0.0f) continue;
     if (visible(scene, origin, sample, rays)) sum += f * sample.contribution;
   }
@@ -45,9 +45,8 @@ glm::vec3 punctual_light(const RenderScene& scene, const SurfacePoint& surface, 
 
 // One punctual light chosen in proportion to its unshadowed contribution, so a
 // path pays for one shadow ray however many lights the scene has (unbiased).
-glm::vec3 one_punctual_light(const RenderScene& scene, const SurfacePoint& surface, const GltfBsdf& bsdf,
-                             const Frame& frame, const glm::vec3& wo, const glm::vec3& origin, float u,
-                             std::uint64_t& rays) {
+glm::vec3 one_punctual_light(const RenderScene& scene, const SurfacePoint& surface, const ShadingBsdf& bsdf,
+                             const Frame& frame, const glm::vec3& origin, float u, std::uint64_t& rays) {
   const auto& lights = scene.lights().punctual();
   constexpr std::size_t kMaxLights = 64;
   if (lights.size() > kMaxLights) {
@@ -55,7 +54,7 @@ glm::vec3 one_punctual_light(const RenderScene& scene, const SurfacePoint& surfa
     const auto index = std::min(lights.size() - 1, static_cast<std::size_t>(u * static_cast<float>(lights.size())));
     const LightSample sample = scene.lights().sample_punctual(lights[index], surface.position);
     if (glm::dot(sample.direction, surface.geometric_normal) <= 0.0f) return glm::vec3(0.0f);
-    const glm::vec3 f = bsdf.eval_cos(wo, frame.to_local(sample.direction));
+    const glm::vec3 f = bsdf.evaluate(frame.to_local(sample.direction)).f_cos;
     if (max_component(f * sample.contribution) <= 0.0f || !visible(scene, origin, sample, rays)) return glm::vec3(0.0f);
     return f * sample.contribution * static_cast<float>(lights.size());
   }
@@ -66,7 +65,7 @@ glm::vec3 one_punctual_light(const RenderScene& scene, const SurfacePoint& surfa
     samples[i] = scene.lights().sample_punctual(lights[i], surface.position);
     unshadowed[i] = glm::vec3(0.0f);
     if (glm::dot(samples[i].direction, surface.geometric_normal) > 0.0f)
-      unshadowed[i] = bsdf.eval_cos(wo, frame.to_local(samples[i].direction)) * samples[i].contribution;
+      unshadowed[i] = bsdf.evaluate(frame.to_local(samples[i].direction)).f_cos * samples[i].contribution;
     total += luminance(glm::max(unshadowed[i], glm::vec3(0.0f)));
   }
   if (!(total > 0.0f)) return glm::vec3(0.0f);
@@ -134,37 +133,34 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     }
     if (bounce >= settings.max_bounces) break;
 
-    const GltfBsdf bsdf = bsdf_of(surface);
     const Frame frame = Frame::from_normal(surface.shading_normal);
-    const glm::vec3 wo = frame.to_local(-direction);
+    const ShadingBsdf bsdf(bsdf_of(surface), frame.to_local(-direction));
     const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
 
-    add(throughput * one_punctual_light(scene, surface, bsdf, frame, wo, point, rng.next_float(), rays), bounce);
+    add(throughput * one_punctual_light(scene, surface, bsdf, frame, point, rng.next_float(), rays), bounce);
 
     if (lights.has_emissive()) {
       const float u_select = rng.next_float();
       const LightSample sample = lights.sample_emissive(surface.position, u_select, rng.next_2d());
       if (sample.pdf > 0.0f && glm::dot(sample.direction, surface.geometric_normal) > 0.0f) {
-        const glm::vec3 wi = frame.to_local(sample.direction);
-        const glm::vec3 f = bsdf.eval_cos(wo, wi);
-        if (max_component(f) > 0.0f && visible(scene, point, sample, rays))
-          add(throughput * f * sample.contribution * power_heuristic(sample.pdf, bsdf.pdf(wo, wi)), bounce);
+        const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sample.direction));
+        if (max_component(f.f_cos) > 0.0f && visible(scene, point, sample, rays))
+          add(throughput * f.f_cos * sample.contribution * power_heuristic(sample.pdf, f.pdf), bounce);
       }
     }
 
     const Environment::Sample sky = environment.sample(rng.next_2d());
     if (sky.pdf > 0.0f && glm::dot(sky.direction, surface.geometric_normal) > 0.0f) {
-      const glm::vec3 wi = frame.to_local(sky.direction);
-      const glm::vec3 f = bsdf.eval_cos(wo, wi);
-      if (max_component(f) > 0.0f && max_component(sky.radiance) > 0.0f) {
+      const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sky.direction));
+      if (max_component(f.f_cos) > 0.0f && max_component(sky.radiance) > 0.0f) {
         ++rays;
         if (!scene.tracer().occluded(point, sky.direction, 0.0f, kInfinity))
-          add(throughput * f * sky.radiance / sky.pdf * power_heuristic(sky.pdf, bsdf.pdf(wo, wi)), bounce);
+          add(throughput * f.f_cos * sky.radiance / sky.pdf * power_heuristic(sky.pdf, f.pdf), bounce);
       }
     }
 
     const float u_lobe = rng.next_float();
-    const GltfBsdf::Sample scattered = bsdf.sample(wo, u_lobe, rng.next_2d());
+    const GltfBsdf::Sample scattered = bsdf.sample(u_lobe, rng.next_2d());
     if (!(scattered.pdf > 0.0f)) break;
     const glm::vec3 next_direction = frame.to_world(scattered.wi);
     if (glm::dot(next_direction, surface.geometric_normal) <= 0.0f) break;  // below the true surface
@@ -194,11 +190,11 @@ RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& 
   }
   result.hit = true;
   const SurfacePoint surface = resolve_surface(scene.geometry(), hit, ray.direction);
-  const GltfBsdf bsdf = bsdf_of(surface);
   const Frame frame = Frame::from_normal(surface.shading_normal);
   const glm::vec3 wo = frame.to_local(-ray.direction);
+  const ShadingBsdf bsdf(bsdf_of(surface), wo);
   const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
-  result.radiance = surface.emission + punctual_light(scene, surface, bsdf, frame, wo, point, rays);
+  result.radiance = surface.emission + punctual_light(scene, surface, bsdf, frame, point, rays);
 
   // Ambient: the sky's cosine-weighted mean, darkened by one ambient-occlusion ray
   // whose weight grows with the free distance, which is far less grainy than a hit/miss test.
@@ -227,7 +223,7 @@ RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& 
     const float u_select = rng.next_float();
     const LightSample sample = scene.lights().sample_emissive(surface.position, u_select, rng.next_2d());
     if (sample.pdf > 0.0f && glm::dot(sample.direction, surface.geometric_normal) > 0.0f) {
-      const glm::vec3 f = bsdf.eval_cos(wo, frame.to_local(sample.direction));
+      const glm::vec3 f = bsdf.evaluate(frame.to_local(sample.direction)).f_cos;
       if (max_component(f) > 0.0f && visible(scene, point, sample, rays)) result.radiance += f * sample.contribution;
     }
   }
