@@ -32,7 +32,7 @@ class DielectricAlbedo {
  public:
   static constexpr int kSize = 32;
   DielectricAlbedo() {
-    constexpr int kStrata = 48;
+    constexpr int kStrata = 24;  // 576 stratified visible-normal samples per entry: E to ~1e-3
     for (int r = 0; r < kSize; ++r) {
       const float roughness = static_cast<float>(r) / (kSize - 1);
       const float alpha = std::max(roughness * roughness, 1e-3f);
@@ -87,6 +87,8 @@ const DielectricAlbedo& dielectric_albedo() {
 }
 
 }  // namespace
+
+void prepare_bsdf_tables() { (void)dielectric_albedo(); }
 
 float ggx_distribution(float cos_h, float alpha) {
   if (cos_h <= 0.0f) return 0.0f;

@@ -57,6 +57,10 @@ class ShadingBsdf {
   float g1_out_;
 };
 
+// Builds the BSDF's lookup tables now (they are built on first use otherwise);
+// RenderScene calls it so that the first frame's time is only rendering.
+void prepare_bsdf_tables();
+
 // GGX normal distribution D(h) for alpha, h in the local frame.
 float ggx_distribution(float cos_h, float alpha);
 // Smith G1 for GGX.

@@ -26,6 +26,11 @@ class Environment {
   Sample sample(glm::vec2 u) const;
   float pdf(const glm::vec3& direction) const;
 
+  // Whether next-event estimation towards the environment pays: only maps have
+  // bright spots; a constant colour or the smooth sky is found as well by BSDF
+  // sampling alone, which saves a shadow ray per bounce.
+  bool needs_light_sampling() const { return settings_.kind == EnvironmentKind::map && total_weight_ > 0.0f; }
+
   // Mean radiance over the upper hemisphere, weighted by cosine (preview's ambient term).
   glm::vec3 ambient_up() const { return ambient_up_; }
 

@@ -115,7 +115,9 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     ++rays;
     if (!scene.tracer().intersect(origin, direction, 0.0f, kInfinity, hit)) {
       const glm::vec3 sky = environment.radiance(direction);
-      const float weight = bounce == 0 ? 1.0f : power_heuristic(previous_bsdf_pdf, environment.pdf(direction));
+      const float weight = bounce == 0 || !environment.needs_light_sampling()
+                               ? 1.0f
+                               : power_heuristic(previous_bsdf_pdf, environment.pdf(direction));
       add(throughput * sky * weight, bounce);
       break;
     }
@@ -149,7 +151,8 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
       }
     }
 
-    const Environment::Sample sky = environment.sample(rng.next_2d());
+    const Environment::Sample sky = environment.needs_light_sampling() ? environment.sample(rng.next_2d())
+                                                                        : Environment::Sample{};
     if (sky.pdf > 0.0f && glm::dot(sky.direction, surface.geometric_normal) > 0.0f) {
       const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sky.direction));
       if (max_component(f.f_cos) > 0.0f && max_component(sky.radiance) > 0.0f) {

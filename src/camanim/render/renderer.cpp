@@ -9,6 +9,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include "camanim/render/bsdf.hpp"
 #include "camanim/render/integrators.hpp"
 #include "camanim/render/surface.hpp"
 
@@ -24,6 +25,7 @@ RenderScene::RenderScene(const Scene& scene, const RenderSettings& settings, Flo
       tracer_(geometry_),
       lights_(geometry_, settings),
       environment_(settings.environment, std::move(environment_map)) {
+  render::prepare_bsdf_tables();
   if (!scene.world_bounds.empty()) diagonal_ = static_cast<float>(glm::length(scene.world_bounds.upper - scene.world_bounds.lower));
   if (!(diagonal_ > 0.0f)) diagonal_ = 1.0f;
 }
@@ -33,6 +35,24 @@ namespace {
 constexpr int kTileSize = 16;
 constexpr int kBlock = 4;  // packets cover 4 x 4 pixels
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+// Pinhole camera rays in float: the same formula as generate_ray() without doubles,
+// for the hot loops (lens and orthographic cameras take camera_ray()).
+struct FastPinhole {
+  glm::vec3 origin, right, up, forward;
+  float scale_x, scale_y;  // film extent per pixel
+  float tan_half, aspect;
+  explicit FastPinhole(const FrameCamera& camera)
+      : origin(camera.origin), right(camera.right), up(camera.up), forward(camera.forward),
+        scale_x(static_cast<float>(2.0 * camera.tan_half_vfov * camera.aspect() / camera.width)),
+        scale_y(static_cast<float>(2.0 * camera.tan_half_vfov / camera.height)),
+        tan_half(static_cast<float>(camera.tan_half_vfov)), aspect(static_cast<float>(camera.aspect())) {}
+  glm::vec3 direction(float px, float py) const {
+    const float film_x = px * scale_x - tan_half * aspect;
+    const float film_y = tan_half - py * scale_y;
+    return glm::normalize(film_x * right + film_y * up + forward);
+  }
+};
 
 CameraRay camera_ray(const FrameCamera& camera, glm::dvec2 pixel, Pcg32& rng) {
   const Ray ray = generate_ray(camera, pixel);
@@ -60,13 +80,17 @@ PixelValue shade_pixel(const RenderScene& scene, const FrameCamera& camera, cons
                        const FilterSampler& filter, int frame, int x, int y) {
   PixelValue value;
   const int spp = settings.samples_per_pixel();
+  const bool pinhole = camera.projection == Projection::perspective && camera.aperture_radius <= 0.0;
+  const FastPinhole fast(camera);
   glm::vec3 sum(0.0f);
   int covered = 0;
   for (int s = 0; s < spp; ++s) {
     Pcg32 rng = render::sample_rng(settings.seed, frame, x, y, s);
     const glm::vec2 offset = filter.sample(rng.next_2d());
-    const glm::dvec2 pixel(x + 0.5 + static_cast<double>(offset.x), y + 0.5 + static_cast<double>(offset.y));
-    const CameraRay ray = camera_ray(camera, pixel, rng);
+    const CameraRay ray =
+        pinhole ? CameraRay{fast.origin, fast.direction(static_cast<float>(x) + 0.5f + offset.x,
+                                                        static_cast<float>(y) + 0.5f + offset.y)}
+                : camera_ray(camera, {x + 0.5 + static_cast<double>(offset.x), y + 0.5 + static_cast<double>(offset.y)}, rng);
     render::RadianceResult result;
     switch (settings.integrator) {
       case Integrator::path: result = render::radiance_path(scene, settings, ray, rng, value.rays); break;
@@ -85,24 +109,6 @@ PixelValue shade_pixel(const RenderScene& scene, const FrameCamera& camera, cons
   value.rgba = glm::vec4(sum / static_cast<float>(spp), static_cast<float>(covered) / static_cast<float>(spp));
   return value;
 }
-
-// Pinhole camera rays in float, for the packet path: the same formula as
-// generate_ray(), without doubles or a random stream when one sample is enough.
-struct FastPinhole {
-  glm::vec3 origin, right, up, forward;
-  float scale_x, scale_y;  // film extent per pixel
-  float tan_half, aspect;
-  explicit FastPinhole(const FrameCamera& camera)
-      : origin(camera.origin), right(camera.right), up(camera.up), forward(camera.forward),
-        scale_x(static_cast<float>(2.0 * camera.tan_half_vfov * camera.aspect() / camera.width)),
-        scale_y(static_cast<float>(2.0 * camera.tan_half_vfov / camera.height)),
-        tan_half(static_cast<float>(camera.tan_half_vfov)), aspect(static_cast<float>(camera.aspect())) {}
-  glm::vec3 direction(float px, float py) const {
-    const float film_x = px * scale_x - tan_half * aspect;
-    const float film_y = tan_half - py * scale_y;
-    return glm::normalize(film_x * right + film_y * up + forward);
-  }
-};
 
 // Eyelight for a block of up to 4 x 4 pixels with 16-wide packets; `only` restricts it to one pixel.
 void shade_eyelight_block(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
