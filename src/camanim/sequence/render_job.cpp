@@ -135,11 +135,27 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   if (settings.environment.kind == EnvironmentKind::map) inputs.add_file(settings.environment.map);
   inputs.add(settings_text);
 
-  ProgressReporter progress(static_cast<int>(frames.size()), log, log_is_terminal);
+  const auto frame_fingerprint = [&inputs](int frame) {
+    Hasher fingerprint = inputs;
+    fingerprint.add(std::to_string(frame));
+    return fingerprint.hex();
+  };
+  // Up-to-date frames are set aside first, so that progress counts only real work.
+  std::vector<int> pending = frames;
+  if (job.skip_existing && !job.pixel) {
+    std::erase_if(pending, [&](int frame) {
+      return read_frame_fingerprint(frame_output_path(job.output_pattern, frame)) == frame_fingerprint(frame);
+    });
+    report.frames_skipped = static_cast<int>(frames.size() - pending.size());
+    if (report.frames_skipped > 0)
+      log << "camanim: keeping " << report.frames_skipped << " of " << frames.size()
+          << " frames that are up to date (--skip-existing)\n";
+  }
+  ProgressReporter progress(static_cast<int>(pending.size()), log, log_is_terminal);
   // Frame N is written (PNG compression is single-threaded) while frame N + 1 renders.
   std::future<double> pending_write;
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const int frame = frames[i];
+  for (std::size_t i = 0; i < pending.size(); ++i) {
+    const int frame = pending[i];
     const PathSample sample = shot.sample(frame);
     const FrameCamera camera = shot_frame_camera(path, sample, width, height);
     if (job.pixel) {
@@ -150,13 +166,7 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
       continue;
     }
     const std::filesystem::path file = frame_output_path(job.output_pattern, frame);
-    Hasher fingerprint = inputs;
-    fingerprint.add(std::to_string(frame));
-    if (job.skip_existing && read_frame_fingerprint(file) == fingerprint.hex()) {
-      ++report.frames_skipped;
-      progress.frame_done(static_cast<int>(i), frame, 0.0, 0.0);
-      continue;
-    }
+    const std::string fingerprint = frame_fingerprint(frame);
     FrameStats stats;
     FrameBuffer buffer = render_frame(render_scene, camera, settings, frame, &stats);
     if (stats.nonfinite_samples > 0)
@@ -167,7 +177,7 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
     if (pending_write.valid()) report.write_seconds += pending_write.get();
     std::optional<Canvas> overlay;
     if (job.overlay_path) overlay = draw_frame_overlay(camera, path, shot, frame, &render_scene.tracer());
-    pending_write = std::async(std::launch::async, [&job, file, metadata = shot_frame_metadata(sample, fingerprint.hex(), settings_text),
+    pending_write = std::async(std::launch::async, [&job, file, metadata = shot_frame_metadata(sample, fingerprint, settings_text),
                                                     buffer = std::move(buffer), overlay = std::move(overlay)] {
       const auto write_start = Clock::now();
       write_frame(file, buffer, job.output, metadata, overlay ? &*overlay : nullptr);
@@ -179,7 +189,7 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
     progress.frame_done(static_cast<int>(i), frame, stats.seconds, static_cast<double>(stats.rays));
   }
   if (pending_write.valid()) report.write_seconds += pending_write.get();
-  if (!job.pixel) progress.finish();
+  if (!job.pixel && !pending.empty()) progress.finish();
   report.total_seconds = seconds_since(start);
   return report;
 }
