@@ -1,18 +1,12 @@
 #include "camanim/anim/catmull_rom.hpp"
 
+#include "camanim/base/name_table.hpp"
+
 namespace camanim {
 
-std::string_view to_string(EndCondition ends) {
-  for (const EndConditionInfo& info : kEndConditions)
-    if (info.value == ends) return info.name;
-  return "?";
-}
+std::string_view to_string(EndCondition ends) { return name_in(kEndConditions, ends); }
 
-std::optional<EndCondition> parse_end_condition(std::string_view name) {
-  for (const EndConditionInfo& info : kEndConditions)
-    if (info.name == name) return info.value;
-  return std::nullopt;
-}
+std::optional<EndCondition> parse_end_condition(std::string_view name) { return value_in(kEndConditions, name); }
 
 int min_key_count(EndCondition ends) { return ends == EndCondition::phantom ? 4 : 2; }
 

@@ -2,19 +2,13 @@
 
 #include <algorithm>
 
+#include "camanim/base/name_table.hpp"
+
 namespace camanim {
 
-std::string_view to_string(RotationTangents tangents) {
-  for (const RotationTangentsInfo& info : kRotationTangents)
-    if (info.value == tangents) return info.name;
-  return "?";
-}
+std::string_view to_string(RotationTangents tangents) { return name_in(kRotationTangents, tangents); }
 
-std::optional<RotationTangents> parse_rotation_tangents(std::string_view name) {
-  for (const RotationTangentsInfo& info : kRotationTangents)
-    if (info.name == name) return info.value;
-  return std::nullopt;
-}
+std::optional<RotationTangents> parse_rotation_tangents(std::string_view name) { return value_in(kRotationTangents, name); }
 
 Quat reflect_rotation(const Quat& a, const Quat& b) {
   return glm::normalize(a * glm::conjugate(b) * a);

@@ -4,19 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "camanim/base/name_table.hpp"
+
 namespace camanim {
 
-std::string_view to_string(TimingMode mode) {
-  for (const TimingModeInfo& info : kTimingModes)
-    if (info.value == mode) return info.name;
-  return "?";
-}
+std::string_view to_string(TimingMode mode) { return name_in(kTimingModes, mode); }
 
-std::optional<TimingMode> parse_timing_mode(std::string_view name) {
-  for (const TimingModeInfo& info : kTimingModes)
-    if (info.name == name) return info.value;
-  return std::nullopt;
-}
+std::optional<TimingMode> parse_timing_mode(std::string_view name) { return value_in(kTimingModes, name); }
 
 double EaseProfile::progress(double x) const {
   x = std::clamp(x, 0.0, duration);

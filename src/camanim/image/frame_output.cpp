@@ -14,6 +14,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "camanim/base/name_table.hpp"
 #include "camanim/base/errors.hpp"
 #include "camanim/base/text.hpp"
 #include "camanim/image/canvas.hpp"
@@ -21,17 +22,9 @@
 namespace camanim {
 namespace fs = std::filesystem;
 
-std::string_view to_string(ToneMap tone_map) {
-  for (const ToneMapInfo& info : kToneMaps)
-    if (info.value == tone_map) return info.name;
-  return "?";
-}
+std::string_view to_string(ToneMap tone_map) { return name_in(kToneMaps, tone_map); }
 
-std::optional<ToneMap> parse_tone_map(std::string_view name) {
-  for (const ToneMapInfo& info : kToneMaps)
-    if (info.name == name) return info.value;
-  return std::nullopt;
-}
+std::optional<ToneMap> parse_tone_map(std::string_view name) { return value_in(kToneMaps, name); }
 
 namespace {
 

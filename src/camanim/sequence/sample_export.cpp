@@ -1,14 +1,11 @@
 #include "camanim/sequence/sample_export.hpp"
 
+#include "camanim/base/name_table.hpp"
 #include "camanim/base/text.hpp"
 
 namespace camanim {
 
-std::optional<SampleFormat> parse_sample_format(std::string_view name) {
-  for (const SampleFormatInfo& info : kSampleFormats)
-    if (info.name == name) return info.value;
-  return std::nullopt;
-}
+std::optional<SampleFormat> parse_sample_format(std::string_view name) { return value_in(kSampleFormats, name); }
 
 namespace {
 
