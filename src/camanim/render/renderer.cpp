@@ -76,12 +76,11 @@ struct PixelValue {
 };
 
 // All samples of one pixel for the single-ray integrators.
-PixelValue shade_pixel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
-                       const FilterSampler& filter, int frame, int x, int y) {
+PixelValue shade_pixel(const RenderScene& scene, const FrameCamera& camera, const FastPinhole& fast,
+                       const RenderSettings& settings, const FilterSampler& filter, int frame, int x, int y) {
   PixelValue value;
   const int spp = settings.samples_per_pixel();
   const bool pinhole = camera.projection == Projection::perspective && camera.aperture_radius <= 0.0;
-  const FastPinhole fast(camera);
   glm::vec3 sum(0.0f);
   int covered = 0;
   for (int s = 0; s < spp; ++s) {
@@ -111,12 +110,11 @@ PixelValue shade_pixel(const RenderScene& scene, const FrameCamera& camera, cons
 }
 
 // Eyelight for a block of up to 4 x 4 pixels with 16-wide packets; `only` restricts it to one pixel.
-void shade_eyelight_block(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
-                          const FilterSampler& filter, int frame, int x0, int y0, int only_x, int only_y,
-                          glm::vec4* out, std::uint64_t& rays) {
+void shade_eyelight_block(const RenderScene& scene, const FrameCamera& camera, const FastPinhole& pinhole,
+                          const RenderSettings& settings, const FilterSampler& filter, int frame, int x0, int y0,
+                          int only_x, int only_y, glm::vec4* out, std::uint64_t& rays) {
   const int spp = settings.samples_per_pixel();
   const bool simple = spp == 1 && camera.projection == Projection::perspective && camera.aperture_radius <= 0.0;
-  const FastPinhole pinhole(camera);
   std::array<glm::vec4, render::kPacketSize> sums{};
   render::RayPacket packet;
   render::HitPacket hits;
@@ -202,6 +200,7 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
   if (settings.aov_albedo) buffer.albedo.assign(pixels * 3, 0.0f);
 
   const FilterSampler filter;
+  const FastPinhole pinhole(camera);
   const int tiles_x = (camera.width + kTileSize - 1) / kTileSize;
   const int tiles_y = (camera.height + kTileSize - 1) / kTileSize;
   std::atomic<std::uint64_t> total_rays{0};
@@ -217,7 +216,7 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
         for (int by = ty; by < y_end; by += kBlock)
           for (int bx = tx; bx < x_end; bx += kBlock) {
             std::array<glm::vec4, render::kPacketSize> block;
-            shade_eyelight_block(scene, camera, settings, filter, frame, bx, by, -1, -1, block.data(), rays);
+            shade_eyelight_block(scene, camera, pinhole, settings, filter, frame, bx, by, -1, -1, block.data(), rays);
             for (int lane = 0; lane < render::kPacketSize; ++lane) {
               const int x = bx + lane % kBlock, y = by + lane / kBlock;
               if (x < camera.width && y < camera.height) store(buffer, x, y, block[static_cast<std::size_t>(lane)]);
@@ -226,7 +225,7 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
       } else {
         for (int y = ty; y < y_end; ++y)
           for (int x = tx; x < x_end; ++x) {
-            const PixelValue value = shade_pixel(scene, camera, settings, filter, frame, x, y);
+            const PixelValue value = shade_pixel(scene, camera, pinhole, settings, filter, frame, x, y);
             store(buffer, x, y, value.rgba);
             rays += value.rays;
             nonfinite += value.nonfinite;
@@ -251,14 +250,15 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
 glm::vec4 render_pixel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
                        int frame, int x, int y) {
   const FilterSampler filter;
+  const FastPinhole pinhole(camera);
   if (settings.integrator == Integrator::eyelight) {
     std::array<glm::vec4, render::kPacketSize> block;
     std::uint64_t rays = 0;
     const int bx = x - x % kBlock, by = y - y % kBlock;
-    shade_eyelight_block(scene, camera, settings, filter, frame, bx, by, x, y, block.data(), rays);
+    shade_eyelight_block(scene, camera, pinhole, settings, filter, frame, bx, by, x, y, block.data(), rays);
     return block[static_cast<std::size_t>((y - by) * kBlock + (x - bx))];
   }
-  return shade_pixel(scene, camera, settings, filter, frame, x, y).rgba;
+  return shade_pixel(scene, camera, pinhole, settings, filter, frame, x, y).rgba;
 }
 
 struct ThreadLimit::Impl {
