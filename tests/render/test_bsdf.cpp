@@ -159,3 +159,39 @@ TEST_CASE("bsdf: the per-point ShadingBsdf gives exactly GltfBsdf's values", "[b
     REQUIRE(a.pdf == Approx(b.pdf).epsilon(1e-5).margin(1e-7));
   }
 }
+
+TEST_CASE("sampling: Owen-scrambled Sobol points are stratified in every elementary interval", "[sampling]") {
+  for (std::uint32_t seed : {1u, 77u, 123456u}) {
+    std::vector<glm::vec2> points;
+    for (std::uint32_t i = 0; i < 16; ++i) points.push_back(owen_sobol_2d(i, seed));
+    // A (0,2)-net: each of the 16 cells of every 2^a x 2^(4-a) grid holds exactly one point.
+    for (int a = 0; a <= 4; ++a) {
+      const int columns = 1 << a, rows = 1 << (4 - a);
+      std::vector<int> counts(16, 0);
+      for (const glm::vec2& p : points) {
+        REQUIRE(p.x >= 0.0f);
+        REQUIRE(p.x < 1.0f);
+        REQUIRE(p.y >= 0.0f);
+        REQUIRE(p.y < 1.0f);
+        const int cell = static_cast<int>(p.y * static_cast<float>(rows)) * columns + static_cast<int>(p.x * static_cast<float>(columns));
+        ++counts[static_cast<std::size_t>(cell)];
+      }
+      for (int count : counts) REQUIRE(count == 1);
+    }
+  }
+  REQUIRE(owen_sobol_2d(3, 1) != owen_sobol_2d(3, 2));  // the seed scrambles
+}
+
+TEST_CASE("sampling: a sample stream is reproducible and stratified across a pixel's samples", "[sampling]") {
+  SampleStream a(5, 2, 10, 20, 3), b(5, 2, 10, 20, 3);
+  REQUIRE(a.next_2d() == b.next_2d());
+  REQUIRE(a.next_float() == b.next_float());
+  // The first pair of 4 samples of one pixel falls into 4 different quadrants.
+  std::vector<int> quadrants(4, 0);
+  for (int s = 0; s < 4; ++s) {
+    SampleStream stream(5, 2, 10, 20, s);
+    const glm::vec2 u = stream.next_2d();
+    ++quadrants[static_cast<std::size_t>((u.y < 0.5f ? 0 : 2) + (u.x < 0.5f ? 0 : 1))];
+  }
+  for (int count : quadrants) REQUIRE(count == 1);
+}

@@ -90,7 +90,7 @@ glm::vec3 offset_origin(const glm::vec3& point, const glm::vec3& normal) {
 }
 
 RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& settings, const CameraRay& camera_ray,
-                             Pcg32& rng, std::uint64_t& rays) {
+                             SampleStream& rng, std::uint64_t& rays) {
   RadianceResult result;
   glm::vec3 throughput(1.0f);
   glm::vec3 origin = camera_ray.origin;
@@ -183,7 +183,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
 }
 
 RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                                Pcg32& rng, std::uint64_t& rays) {
+                                SampleStream& rng, std::uint64_t& rays) {
   RadianceResult result;
   TraceHit hit;
   ++rays;
@@ -234,7 +234,7 @@ RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& 
 }
 
 RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                           Pcg32& rng, std::uint64_t& rays) {
+                           SampleStream& rng, std::uint64_t& rays) {
   RadianceResult result;
   TraceHit hit;
   ++rays;

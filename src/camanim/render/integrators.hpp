@@ -26,11 +26,11 @@ struct RadianceResult {
 };
 
 RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                             Pcg32& rng, std::uint64_t& rays);
+                             SampleStream& rng, std::uint64_t& rays);
 RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                                Pcg32& rng, std::uint64_t& rays);
+                                SampleStream& rng, std::uint64_t& rays);
 RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                           Pcg32& rng, std::uint64_t& rays);
+                           SampleStream& rng, std::uint64_t& rays);
 
 // Offsets a ray origin off a surface along its geometric normal, scaled to the coordinates' magnitude.
 glm::vec3 offset_origin(const glm::vec3& point, const glm::vec3& normal);

@@ -17,7 +17,7 @@ namespace camanim {
 
 using render::CameraRay;
 using render::FilterSampler;
-using render::Pcg32;
+using render::SampleStream;
 
 RenderScene::RenderScene(const Scene& scene, const RenderSettings& settings, FloatImage environment_map)
     : scene_(&scene),
@@ -54,7 +54,7 @@ struct FastPinhole {
   }
 };
 
-CameraRay camera_ray(const FrameCamera& camera, glm::dvec2 pixel, Pcg32& rng) {
+CameraRay camera_ray(const FrameCamera& camera, glm::dvec2 pixel, SampleStream& rng) {
   const Ray ray = generate_ray(camera, pixel);
   glm::dvec3 origin = ray.origin;
   glm::dvec3 direction = ray.direction;
@@ -84,7 +84,7 @@ PixelValue shade_pixel(const RenderScene& scene, const FrameCamera& camera, cons
   glm::vec3 sum(0.0f);
   int covered = 0;
   for (int s = 0; s < spp; ++s) {
-    Pcg32 rng = render::sample_rng(settings.seed, frame, x, y, s);
+    SampleStream rng(settings.seed, frame, x, y, s);
     const glm::vec2 offset = filter.sample(rng.next_2d());
     const CameraRay ray =
         pinhole ? CameraRay{fast.origin, fast.direction(static_cast<float>(x) + 0.5f + offset.x,
@@ -134,7 +134,7 @@ void shade_eyelight_block(const RenderScene& scene, const FrameCamera& camera, c
       if (simple) {
         ray = {pinhole.origin, pinhole.direction(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f)};
       } else {
-        Pcg32 rng = render::sample_rng(settings.seed, frame, x, y, s);
+        SampleStream rng(settings.seed, frame, x, y, s);
         const glm::vec2 offset = spp > 1 ? filter.sample(rng.next_2d()) : glm::vec2(0.0f);
         ray = camera_ray(camera, {x + 0.5 + offset.x, y + 0.5 + offset.y}, rng);
       }

@@ -48,13 +48,49 @@ class Pcg32 {
   std::uint64_t increment_;
 };
 
-// The generator for one camera sample of one pixel of one frame.
-inline Pcg32 sample_rng(std::uint64_t seed, int frame, int x, int y, int sample) {
+// A stream seed for one pixel of one frame.
+inline std::uint64_t pixel_seed(std::uint64_t seed, int frame, int x, int y) {
   const std::uint64_t pixel = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(y)) << 32) |
                               static_cast<std::uint32_t>(x);
   const std::uint64_t a = mix64(seed ^ mix64(static_cast<std::uint64_t>(frame) + 0x51ed2705ULL));
-  return Pcg32(mix64(a ^ mix64(pixel)), mix64(a + static_cast<std::uint64_t>(sample)));
+  return mix64(a ^ mix64(pixel));
 }
+
+// The independent generator for one camera sample of one pixel of one frame.
+inline Pcg32 sample_rng(std::uint64_t seed, int frame, int x, int y, int sample) {
+  return Pcg32(pixel_seed(seed, frame, x, y), mix64(static_cast<std::uint64_t>(sample) + 0x632be59bd9b4e019ULL));
+}
+
+// The point `index` of a 2D Owen-scrambled Sobol (0,2)-sequence, shuffled by `seed`
+// (Burley 2020, "Practical hash-based Owen scrambling"): any power-of-two prefix of a
+// pixel's samples is stratified in both dimensions and in their elementary intervals.
+glm::vec2 owen_sobol_2d(std::uint32_t index, std::uint32_t seed);
+
+// Random numbers for one camera sample. The first kStratifiedPairs 2D draws (pixel
+// filter, lens, then the first bounces' light and BSDF directions) come from their own
+// shuffled Owen-Sobol sequence, so the samples of a pixel cover each pair's square
+// evenly; 1D draws and later pairs come from PCG32. Everything derives from
+// (seed, frame, pixel, sample), so pixels never depend on scheduling.
+class SampleStream {
+ public:
+  static constexpr int kStratifiedPairs = 8;
+  SampleStream(std::uint64_t seed, int frame, int x, int y, int sample)
+      : rng_(sample_rng(seed, frame, x, y, sample)),
+        pixel_(static_cast<std::uint32_t>(pixel_seed(seed, frame, x, y) >> 32)),
+        sample_(static_cast<std::uint32_t>(sample)) {}
+  float next_float() { return rng_.next_float(); }
+  glm::vec2 next_2d() {
+    if (pair_ >= kStratifiedPairs) return rng_.next_2d();
+    const auto pair = static_cast<std::uint32_t>(pair_++);
+    return owen_sobol_2d(sample_, static_cast<std::uint32_t>(mix64(pixel_ ^ (static_cast<std::uint64_t>(pair) << 32))));
+  }
+
+ private:
+  Pcg32 rng_;
+  std::uint32_t pixel_;
+  std::uint32_t sample_;
+  int pair_ = 0;
+};
 
 // An orthonormal basis around a unit normal (Duff et al. 2017, branchless).
 struct Frame {
