@@ -183,13 +183,14 @@ TEST_CASE("sampling: Owen-scrambled Sobol points are stratified in every element
 }
 
 TEST_CASE("sampling: a sample stream is reproducible and stratified across a pixel's samples", "[sampling]") {
-  SampleStream a(5, 2, 10, 20, 3), b(5, 2, 10, 20, 3);
+  const PixelScrambles scrambles(5, 2, 10, 20);
+  SampleStream a(5, 2, 10, 20, 3, scrambles), b(5, 2, 10, 20, 3, scrambles);
   REQUIRE(a.next_2d() == b.next_2d());
   REQUIRE(a.next_float() == b.next_float());
   // The first pair of 4 samples of one pixel falls into 4 different quadrants.
   std::vector<int> quadrants(4, 0);
   for (int s = 0; s < 4; ++s) {
-    SampleStream stream(5, 2, 10, 20, s);
+    SampleStream stream(5, 2, 10, 20, s, scrambles);
     const glm::vec2 u = stream.next_2d();
     ++quadrants[static_cast<std::size_t>((u.y < 0.5f ? 0 : 2) + (u.x < 0.5f ? 0 : 1))];
   }

@@ -81,10 +81,11 @@ PixelValue shade_pixel(const RenderScene& scene, const FrameCamera& camera, cons
   PixelValue value;
   const int spp = settings.samples_per_pixel();
   const bool pinhole = camera.projection == Projection::perspective && camera.aperture_radius <= 0.0;
+  const render::PixelScrambles scrambles(settings.seed, frame, x, y);
   glm::vec3 sum(0.0f);
   int covered = 0;
   for (int s = 0; s < spp; ++s) {
-    SampleStream rng(settings.seed, frame, x, y, s);
+    SampleStream rng(settings.seed, frame, x, y, s, scrambles);
     const glm::vec2 offset = filter.sample(rng.next_2d());
     const CameraRay ray =
         pinhole ? CameraRay{fast.origin, fast.direction(static_cast<float>(x) + 0.5f + offset.x,
@@ -134,7 +135,8 @@ void shade_eyelight_block(const RenderScene& scene, const FrameCamera& camera, c
       if (simple) {
         ray = {pinhole.origin, pinhole.direction(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f)};
       } else {
-        SampleStream rng(settings.seed, frame, x, y, s);
+        const render::PixelScrambles scrambles(settings.seed, frame, x, y);
+        SampleStream rng(settings.seed, frame, x, y, s, scrambles);
         const glm::vec2 offset = spp > 1 ? filter.sample(rng.next_2d()) : glm::vec2(0.0f);
         ray = camera_ray(camera, {x + 0.5 + offset.x, y + 0.5 + offset.y}, rng);
       }

@@ -79,11 +79,23 @@ std::uint32_t hash32(std::uint32_t a, std::uint32_t b) {
 
 }  // namespace
 
-glm::vec2 owen_sobol_2d(std::uint32_t index, std::uint32_t seed) {
-  const std::uint32_t shuffled = nested_uniform_scramble(index, hash32(seed, 0x9e3779b9u));
-  const std::uint32_t x = nested_uniform_scramble(sobol_dimension_0(shuffled), hash32(seed, 1));
-  const std::uint32_t y = nested_uniform_scramble(sobol_dimension_1(shuffled), hash32(seed, 2));
+glm::vec2 owen_sobol_2d(std::uint32_t index, const std::array<std::uint32_t, 3>& seeds) {
+  const std::uint32_t shuffled = nested_uniform_scramble(index, seeds[0]);
+  const std::uint32_t x = nested_uniform_scramble(sobol_dimension_0(shuffled), seeds[1]);
+  const std::uint32_t y = nested_uniform_scramble(sobol_dimension_1(shuffled), seeds[2]);
   return {static_cast<float>(x >> 8) * 0x1p-24f, static_cast<float>(y >> 8) * 0x1p-24f};
+}
+
+glm::vec2 owen_sobol_2d(std::uint32_t index, std::uint32_t seed) {
+  return owen_sobol_2d(index, {hash32(seed, 0x9e3779b9u), hash32(seed, 1), hash32(seed, 2)});
+}
+
+PixelScrambles::PixelScrambles(std::uint64_t seed, int frame, int x, int y) {
+  const auto pixel = static_cast<std::uint32_t>(pixel_seed(seed, frame, x, y) >> 32);
+  for (std::size_t pair = 0; pair < seeds.size(); ++pair) {
+    const auto pair_seed = static_cast<std::uint32_t>(mix64(pixel ^ (static_cast<std::uint64_t>(pair) << 32)));
+    seeds[pair] = {hash32(pair_seed, 0x9e3779b9u), hash32(pair_seed, 1), hash32(pair_seed, 2)};
+  }
 }
 
 float FilterSampler::sample(float u) const {

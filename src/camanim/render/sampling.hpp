@@ -61,33 +61,38 @@ inline Pcg32 sample_rng(std::uint64_t seed, int frame, int x, int y, int sample)
   return Pcg32(pixel_seed(seed, frame, x, y), mix64(static_cast<std::uint64_t>(sample) + 0x632be59bd9b4e019ULL));
 }
 
-// The point `index` of a 2D Owen-scrambled Sobol (0,2)-sequence, shuffled by `seed`
-// (Burley 2020, "Practical hash-based Owen scrambling"): any power-of-two prefix of a
-// pixel's samples is stratified in both dimensions and in their elementary intervals.
-glm::vec2 owen_sobol_2d(std::uint32_t index, std::uint32_t seed);
+// Scrambling seeds of one pixel: a shuffle and two Owen scrambles per stratified pair.
+struct PixelScrambles {
+  static constexpr int kPairs = 8;
+  std::array<std::array<std::uint32_t, 3>, kPairs> seeds{};
+  PixelScrambles(std::uint64_t seed, int frame, int x, int y);
+};
 
-// Random numbers for one camera sample. The first kStratifiedPairs 2D draws (pixel
-// filter, lens, then the first bounces' light and BSDF directions) come from their own
-// shuffled Owen-Sobol sequence, so the samples of a pixel cover each pair's square
-// evenly; 1D draws and later pairs come from PCG32. Everything derives from
+// The point `index` of a 2D Owen-scrambled Sobol (0,2)-sequence with the given
+// shuffle and scramble seeds (Burley 2020, "Practical hash-based Owen scrambling"):
+// any power-of-two prefix of a pixel's samples is stratified in both dimensions and
+// in every elementary interval.
+glm::vec2 owen_sobol_2d(std::uint32_t index, const std::array<std::uint32_t, 3>& seeds);
+glm::vec2 owen_sobol_2d(std::uint32_t index, std::uint32_t seed);  // seeds derived from one
+
+// Random numbers for one camera sample. The first PixelScrambles::kPairs 2D draws
+// (pixel filter, lens, then the first bounces' light and BSDF directions) come from
+// their own shuffled Owen-Sobol sequence, so the samples of a pixel cover each pair's
+// square evenly; 1D draws and later pairs come from PCG32. Everything derives from
 // (seed, frame, pixel, sample), so pixels never depend on scheduling.
 class SampleStream {
  public:
-  static constexpr int kStratifiedPairs = 8;
-  SampleStream(std::uint64_t seed, int frame, int x, int y, int sample)
-      : rng_(sample_rng(seed, frame, x, y, sample)),
-        pixel_(static_cast<std::uint32_t>(pixel_seed(seed, frame, x, y) >> 32)),
-        sample_(static_cast<std::uint32_t>(sample)) {}
+  SampleStream(std::uint64_t seed, int frame, int x, int y, int sample, const PixelScrambles& scrambles)
+      : rng_(sample_rng(seed, frame, x, y, sample)), scrambles_(&scrambles), sample_(static_cast<std::uint32_t>(sample)) {}
   float next_float() { return rng_.next_float(); }
   glm::vec2 next_2d() {
-    if (pair_ >= kStratifiedPairs) return rng_.next_2d();
-    const auto pair = static_cast<std::uint32_t>(pair_++);
-    return owen_sobol_2d(sample_, static_cast<std::uint32_t>(mix64(pixel_ ^ (static_cast<std::uint64_t>(pair) << 32))));
+    if (pair_ >= PixelScrambles::kPairs) return rng_.next_2d();
+    return owen_sobol_2d(sample_, scrambles_->seeds[static_cast<std::size_t>(pair_++)]);
   }
 
  private:
   Pcg32 rng_;
-  std::uint32_t pixel_;
+  const PixelScrambles* scrambles_;
   std::uint32_t sample_;
   int pair_ = 0;
 };
