@@ -11,6 +11,9 @@ namespace camanim {
 // Shortest decimal text that reads back as exactly the same double.
 std::string format_double(double value);
 
+// First non-empty line of a library message, without trailing blanks (one-line errors).
+std::string first_line(const std::string& text);
+
 // Levenshtein distance between two strings (byte-wise).
 std::size_t edit_distance(std::string_view a, std::string_view b);
 

@@ -14,6 +14,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "camanim/base/errors.hpp"
+#include "camanim/base/text.hpp"
 
 namespace camanim {
 namespace {
@@ -41,16 +42,6 @@ std::string_view extension_for(std::span<const std::uint8_t> bytes) {
   if (starts_with(bytes, "DDS ")) return "dds";
   if (starts_with(bytes, "8BPS")) return "psd";
   return "png";
-}
-
-// First non-empty line of a library message, without trailing blanks.
-std::string first_line(const std::string& text) {
-  std::size_t begin = text.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos) return {};
-  std::size_t end = text.find_first_of("\r\n", begin);
-  std::string line = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-  while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.pop_back();
-  return line;
 }
 
 [[noreturn]] void fail(const std::string& name, const std::string& problem) {

@@ -23,6 +23,7 @@
 #include <tiny_gltf.h>
 
 #include "camanim/base/errors.hpp"
+#include "camanim/base/text.hpp"
 #include "camanim/image/image_decode.hpp"
 #include "camanim/scene/mesh_build.hpp"
 
@@ -46,15 +47,6 @@ constexpr std::uintmax_t kMaxFileBytes = (std::uintmax_t{1} << 32) - 1;
 constexpr const char* kSupportedExtensions[] = {
     "KHR_lights_punctual", "KHR_texture_transform", "KHR_materials_emissive_strength",
     "KHR_mesh_quantization"};
-
-std::string first_line(const std::string& text) {
-  std::size_t begin = text.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos) return {};
-  std::size_t end = text.find_first_of("\r\n", begin);
-  std::string line = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-  while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.pop_back();
-  return line;
-}
 
 // tinygltf passes nlohmann-json's exception text on: drop its "[json.exception...] " tag.
 std::string tidy(std::string line) {
