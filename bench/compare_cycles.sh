@@ -8,18 +8,12 @@
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
-build="${BUILD:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/build}"
+source "$here/common.sh"
 resolution=640x360
 spp=16
 bounces=4
 threads=2
 repeats=3
-work=/tmp/camanim-bench
-model=/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
-# Must match bench/engine_camera.json (glTF coordinates, +Y up).
-position=(700 500 700)
-look_at=(0 -40 0)
-vfov=30
 
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -36,11 +30,7 @@ done
 width="${resolution%x*}"
 height="${resolution#*x}"
 
-if ! command -v blender >/dev/null 2>&1; then
-  sudo=""; [[ $(id -u) -ne 0 ]] && sudo=sudo
-  echo "installing blender" >&2
-  $sudo apt-get install -y blender >/dev/null
-fi
+need_package blender blender
 camanim="$build/src/app/camanim"
 [[ -x "$camanim" ]] || { echo "compare_cycles.sh: build $camanim first (bench/README.md)" >&2; exit 2; }
 mkdir -p "$work"

@@ -9,18 +9,12 @@ set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(dirname "$here")"
-build="${BUILD:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/build}"
+source "$here/common.sh"
 resolution=1280x720
 threads=2
 warmup=4
 frames=16
 repeats=3
-work=/tmp/camanim-bench
-model=/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
-# The camera: a 3/4 view of the engine, +Y up, vertical field of view in degrees.
-position=(700 500 700)
-look_at=(0 -40 0)
-vfov=30
 
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -38,12 +32,6 @@ done
 width="${resolution%x*}"
 height="${resolution#*x}"
 
-need_package() {  # command package
-  command -v "$1" >/dev/null 2>&1 && return 0
-  local sudo=""; [[ $(id -u) -ne 0 ]] && sudo=sudo
-  echo "installing $2 (for $1)" >&2
-  $sudo apt-get install -y "$2" >/dev/null
-}
 need_package assimp assimp-utils
 need_package oiiotool openimageio-tools
 if ! dpkg -s embree-tools >/dev/null 2>&1; then need_package embree_viewer_missing embree-tools; fi
