@@ -133,3 +133,12 @@ if(CAMANIM_RENDERING)
   cli_test(regress_poses_only 0 STDOUT "1 checks, 0 failed" ARGS regress tests/reference/manifest.json --case flythrough-poses)
   cli_test(regress_unknown_case 2 ONE_LINE STDERR "no case named 'nope'" ARGS regress tests/reference/manifest.json --case nope)
 endif()
+
+if(CAMANIM_RENDERING)
+  # Equirectangular environment maps (a small gradient made with oiiotool --pattern).
+  cli_test(render_environment_map 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb paths/flythrough.json
+           -o "${render_out}/env_####.png" --frames 30 --resolution 48x27 --integrator path --spp 2
+           --environment tests/render/data/gradient_sky.exr --overwrite)
+  cli_test(render_environment_missing 2 ONE_LINE STDERR "no_sky.exr" ARGS render scenes/colonnade.glb
+           paths/flythrough.json -o "${render_out}/env2_####.png" --frames 30 --environment tests/render/data/no_sky.exr)
+endif()
