@@ -190,7 +190,7 @@ Prepared prepare(const Scene& scene, const RenderSettings& settings) {
 void print_build(const Prepared& prepared) {
   const render::BuildStats& stats = prepared.scene->tracer().stats();
   print("triangles", std::to_string(stats.instanced_triangles) + " drawn, " + std::to_string(stats.triangles) +
-                         " in BVHs, " + std::to_string(stats.shared_meshes) + " shared meshes");
+                         " in BVHs, " + std::to_string(stats.instanced_meshes) + " instanced meshes");
   print("bvh_build_s", fixed(stats.seconds) + " (RayTracer::stats)");
   print("render_scene_wall_s", fixed(prepared.wall_seconds) + " (RenderScene: BVH + lights + environment)");
 }

@@ -5,21 +5,14 @@
 #include <limits>
 
 #include "camanim/base/errors.hpp"
+#include "camanim/base/name_table.hpp"
 #include "camanim/camera/look_at.hpp"
 
 namespace camanim {
 
-std::string_view to_string(OverviewView view) {
-  for (const OverviewViewInfo& info : kOverviewViews)
-    if (info.value == view) return info.name;
-  return "?";
-}
+std::string_view to_string(OverviewView view) { return name_in(kOverviewViews, view); }
 
-std::optional<OverviewView> parse_overview_view(std::string_view name) {
-  for (const OverviewViewInfo& info : kOverviewViews)
-    if (info.name == name) return info.value;
-  return std::nullopt;
-}
+std::optional<OverviewView> parse_overview_view(std::string_view name) { return value_in(kOverviewViews, name); }
 
 namespace {
 

@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "camanim/base/name_table.hpp"
+
 namespace camanim {
 
-std::optional<ColourBy> parse_colour_by(std::string_view name) {
-  for (const ColourByInfo& info : kColourBy)
-    if (info.name == name) return info.value;
-  return std::nullopt;
-}
+std::optional<ColourBy> parse_colour_by(std::string_view name) { return value_in(kColourBy, name); }
 
 double shot_time_of(const Shot& shot, double track_time) {
   const double duration = shot.clock().duration();

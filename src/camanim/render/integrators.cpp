@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "camanim/render/bsdf.hpp"
 #include "camanim/render/renderer.hpp"
@@ -80,6 +81,18 @@ glm::vec3 one_punctual_light(const RenderScene& scene, const SurfacePoint& surfa
     target -= weight;
   }
   return glm::vec3(0.0f);
+}
+
+// The camera ray's first surface, or nullopt when it escapes.
+std::optional<SurfacePoint> first_surface(const RenderScene& scene, const CameraRay& ray, std::uint64_t& rays) {
+  TraceHit hit;
+  ++rays;
+  if (!scene.tracer().intersect(ray.origin, ray.direction, 0.0f, kInfinity, hit)) return std::nullopt;
+  return resolve_surface(scene.geometry(), hit, ray.direction);
+}
+
+float occlusion_reach(const RenderScene& scene, const RenderSettings& settings) {
+  return settings.ao_distance > 0.0f ? settings.ao_distance : 0.1f * scene.diagonal();
 }
 
 }  // namespace
@@ -185,14 +198,13 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
 RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
                                 SampleStream& rng, std::uint64_t& rays) {
   RadianceResult result;
-  TraceHit hit;
-  ++rays;
-  if (!scene.tracer().intersect(ray.origin, ray.direction, 0.0f, kInfinity, hit)) {
+  const std::optional<SurfacePoint> found = first_surface(scene, ray, rays);
+  if (!found) {
     result.radiance = scene.environment().radiance(ray.direction);
     return result;
   }
   result.hit = true;
-  const SurfacePoint surface = resolve_surface(scene.geometry(), hit, ray.direction);
+  const SurfacePoint& surface = *found;
   const Frame frame = Frame::from_normal(surface.shading_normal);
   const glm::vec3 wo = frame.to_local(-ray.direction);
   const ShadingBsdf bsdf(bsdf_of(surface), wo);
@@ -202,7 +214,7 @@ RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& 
   // Ambient: the sky's cosine-weighted mean, darkened by one ambient-occlusion ray
   // whose weight grows with the free distance, which is far less grainy than a hit/miss test.
   float ambient_visibility = surface.occlusion;
-  const float reach = settings.ao_distance > 0.0f ? settings.ao_distance : 0.1f * scene.diagonal();
+  const float reach = occlusion_reach(scene, settings);
   const glm::vec3 ao_direction = frame.to_world(sample_cosine_hemisphere(rng.next_2d()));
   if (glm::dot(ao_direction, surface.geometric_normal) > 0.0f) {
     ++rays;
@@ -236,17 +248,16 @@ RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& 
 RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
                            SampleStream& rng, std::uint64_t& rays) {
   RadianceResult result;
-  TraceHit hit;
-  ++rays;
-  if (!scene.tracer().intersect(ray.origin, ray.direction, 0.0f, kInfinity, hit)) {
+  const std::optional<SurfacePoint> found = first_surface(scene, ray, rays);
+  if (!found) {
     result.radiance = glm::vec3(1.0f);
     return result;
   }
   result.hit = true;
-  const SurfacePoint surface = resolve_surface(scene.geometry(), hit, ray.direction);
+  const SurfacePoint& surface = *found;
   const Frame frame = Frame::from_normal(surface.shading_normal);
   const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
-  const float reach = settings.ao_distance > 0.0f ? settings.ao_distance : 0.1f * scene.diagonal();
+  const float reach = occlusion_reach(scene, settings);
   const glm::vec3 direction = frame.to_world(sample_cosine_hemisphere(rng.next_2d()));
   float visibility = 0.0f;
   if (glm::dot(direction, surface.geometric_normal) > 0.0f) {

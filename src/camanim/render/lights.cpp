@@ -60,8 +60,8 @@ LightSet::LightSet(const SceneGeometry& geometry, const RenderSettings& settings
   for (float& value : emissive_cdf_) value = total > 0.0 ? static_cast<float>(value / total) : 0.0f;
   if (!emissive_cdf_.empty()) emissive_cdf_.back() = 1.0f;
 
-  has_own_lights_ = !punctual_.empty() || !emissive_.empty();
-  if (!has_own_lights_ && settings.default_sun) {
+  const bool has_own_lights = !punctual_.empty() || !emissive_.empty();
+  if (!has_own_lights && settings.default_sun) {
     PunctualLight sun;
     sun.name = "camanim default sun";
     sun.type = LightType::directional;

@@ -39,7 +39,6 @@ class LightSet {
   const SceneGeometry& geometry() const { return *geometry_; }
   const std::vector<PunctualLight>& punctual() const { return punctual_; }
   bool has_emissive() const { return !emissive_.empty(); }
-  bool has_own_lights() const { return has_own_lights_; }
 
   // Light from a punctual light at `point` (no visibility test).
   LightSample sample_punctual(const PunctualLight& light, const glm::vec3& point) const;
@@ -56,7 +55,6 @@ class LightSet {
   std::vector<EmissiveTriangle> emissive_;
   std::vector<float> emissive_cdf_;  // size + 1, normalised
   std::unordered_map<std::uint64_t, std::uint32_t> emissive_index_;  // (instance, primitive, triangle) -> index
-  bool has_own_lights_ = false;
 
   static std::uint64_t key(const HitTarget& target, std::uint32_t triangle);
   glm::vec3 emission_at(const EmissiveTriangle& triangle, glm::vec2 barycentric) const;

@@ -153,7 +153,7 @@ RayTracer::RayTracer(const SceneGeometry& geometry) : impl_(std::make_unique<Imp
     rtcCommitScene(mesh_scene);
     impl_->check("building a mesh BVH");
     impl_->mesh_scenes[m] = mesh_scene;
-    ++stats_.shared_meshes;
+    ++stats_.instanced_meshes;
   }
 
   for (std::size_t i = 0; i < geometry.instances().size(); ++i) {

@@ -35,7 +35,7 @@ struct BuildStats {
   double seconds = 0.0;
   std::size_t triangles = 0;          // stored in BVHs
   std::size_t instanced_triangles = 0;  // as drawn
-  std::size_t shared_meshes = 0;
+  std::size_t instanced_meshes = 0;
 };
 
 class RayTracer {

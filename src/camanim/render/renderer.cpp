@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
@@ -119,6 +120,11 @@ void shade_eyelight_block(const RenderScene& scene, const FrameCamera& camera, c
   std::array<glm::vec4, render::kPacketSize> sums{};
   render::RayPacket packet;
   render::HitPacket hits;
+  // Per-pixel scramble seeds, once per block rather than once per sample.
+  std::array<std::optional<render::PixelScrambles>, render::kPacketSize> scrambles;
+  if (!simple)
+    for (int lane = 0; lane < render::kPacketSize; ++lane)
+      scrambles[static_cast<std::size_t>(lane)].emplace(settings.seed, frame, x0 + lane % kBlock, y0 + lane / kBlock);
   for (int s = 0; s < spp; ++s) {
     for (int lane = 0; lane < render::kPacketSize; ++lane) {
       const auto k = static_cast<std::size_t>(lane);
@@ -135,8 +141,7 @@ void shade_eyelight_block(const RenderScene& scene, const FrameCamera& camera, c
       if (simple) {
         ray = {pinhole.origin, pinhole.direction(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f)};
       } else {
-        const render::PixelScrambles scrambles(settings.seed, frame, x, y);
-        SampleStream rng(settings.seed, frame, x, y, s, scrambles);
+        SampleStream rng(settings.seed, frame, x, y, s, *scrambles[k]);
         const glm::vec2 offset = spp > 1 ? filter.sample(rng.next_2d()) : glm::vec2(0.0f);
         ray = camera_ray(camera, {x + 0.5 + offset.x, y + 0.5 + offset.y}, rng);
       }
