@@ -1,4 +1,4 @@
-// Quaternion algebra and the seed's quaternion spline: unit length, keys hit,
+// Quaternion algebra and the quaternion Catmull-Rom spline: unit length, keys hit,
 // q/-q equivalence, constant-rate rotation, C1 angular velocity, and which GLM
 // functions take the short arc.
 #include <catch2/catch.hpp>
@@ -51,7 +51,7 @@ QuatKeys random_quat_keys(Random& random, std::size_t count, bool uneven, double
 }
 
 std::vector<CubicSegment<Quat>> bake(const QuatKeys& keys, EndCondition ends,
-                                     RotationTangents tangents = RotationTangents::seed, double period = 0.0) {
+                                     RotationTangents tangents = RotationTangents::secant, double period = 0.0) {
   return quaternion_segments(extend_keys<Quat>(keys.times, keys.values, ends, period, reflect_rotation), tangents);
 }
 
@@ -125,7 +125,7 @@ TEST_CASE("quaternion: pinned GLM 0.9.9.8 behaviour on opposite hemispheres", "[
 TEST_CASE("quaternion spline: samples stay unit length and keys are hit", "[quaternion]") {
   Random random(23);
   for (EndCondition ends : {EndCondition::clamp, EndCondition::reflect, EndCondition::loop}) {
-    for (RotationTangents tangents : {RotationTangents::seed, RotationTangents::log_average}) {
+    for (RotationTangents tangents : {RotationTangents::secant, RotationTangents::log_average}) {
       const QuatKeys keys = random_quat_keys(random, 6, true, 2.5);
       const auto segments = bake(keys, ends, tangents, keys.times.back() + 1.0);
       for (std::size_t i = 0; i < keys.times.size(); ++i)
@@ -186,7 +186,7 @@ TEST_CASE("quaternion spline: constant-rate rotation about one axis has constant
 
 TEST_CASE("quaternion spline: angular velocity is continuous at keys", "[quaternion]") {
   Random random(25);
-  for (RotationTangents tangents : {RotationTangents::seed, RotationTangents::log_average}) {
+  for (RotationTangents tangents : {RotationTangents::secant, RotationTangents::log_average}) {
     for (EndCondition ends : {EndCondition::clamp, EndCondition::reflect, EndCondition::phantom, EndCondition::loop}) {
       const QuatKeys keys = random_quat_keys(random, 7, true, 2.0);
       const auto segments = bake(keys, ends, tangents, keys.times.back() + 0.8);
@@ -202,7 +202,7 @@ TEST_CASE("quaternion spline: angular velocity is continuous at keys", "[quatern
   }
 }
 
-TEST_CASE("quaternion spline: even keys give the seed's controls with exponent 1/6", "[quaternion]") {
+TEST_CASE("quaternion spline: even keys give the secant controls with exponent 1/6", "[quaternion]") {
   Random random(26);
   QuatKeys keys = random_quat_keys(random, 5, false, 1.0);
   for (std::size_t i = 1; i < keys.values.size(); ++i)
@@ -244,16 +244,55 @@ TEST_CASE("quaternion spline: neighbouring samples never jump by a large angle",
   }
 }
 
-TEST_CASE("quaternion spline: seed and log-average agree about one axis and differ otherwise", "[quaternion]") {
+TEST_CASE("quaternion spline: secant and log-average agree about one axis with even keys, and differ otherwise", "[quaternion]") {
   QuatKeys coaxial{{0, 1, 2, 3}, {about_y(0), about_y(0.5), about_y(1.5), about_y(1.7)}};
-  const auto seed = bake(coaxial, EndCondition::clamp, RotationTangents::seed);
+  const auto secant = bake(coaxial, EndCondition::clamp, RotationTangents::secant);
   const auto average = bake(coaxial, EndCondition::clamp, RotationTangents::log_average);
-  for (double t : {0.3, 1.2, 2.6}) REQUIRE(angle_between(eval_rotation(seed, t), eval_rotation(average, t)) < 1e-12);
+  for (double t : {0.3, 1.2, 2.6}) REQUIRE(angle_between(eval_rotation(secant, t), eval_rotation(average, t)) < 1e-12);
 
   Random random(28);
   const QuatKeys general = random_quat_keys(random, 5, false, 2.0);
-  const auto seed2 = bake(general, EndCondition::clamp, RotationTangents::seed);
+  const auto secant2 = bake(general, EndCondition::clamp, RotationTangents::secant);
   const auto average2 = bake(general, EndCondition::clamp, RotationTangents::log_average);
-  REQUIRE(angle_between(eval_rotation(seed2, 1.5), eval_rotation(average2, 1.5)) > 1e-6);
+  REQUIRE(angle_between(eval_rotation(secant2, 1.5), eval_rotation(average2, 1.5)) > 1e-6);
+
+  // Uneven keys about one axis: log-average weights the two turns like a parabola's
+  // slope, secant like the positions' chord, so they differ here too.
+  const QuatKeys uneven{{0, 1, 3, 3.5}, {about_y(0), about_y(0.5), about_y(1.5), about_y(1.7)}};
+  const auto secant3 = bake(uneven, EndCondition::clamp, RotationTangents::secant);
+  const auto average3 = bake(uneven, EndCondition::clamp, RotationTangents::log_average);
+  REQUIRE(angle_between(eval_rotation(secant3, 1.5), eval_rotation(average3, 1.5)) > 1e-6);
+}
+
+TEST_CASE("quaternion spline: secant about one axis is the scalar Catmull-Rom of the angle, for uneven keys too", "[quaternion]") {
+  const std::vector<double> times{0.0, 0.4, 1.9, 2.3, 4.0};
+  const std::vector<double> angles{0.1, 0.6, 1.4, 1.2, 2.0};
+  QuatKeys keys{times, {}};
+  for (double angle : angles) keys.values.push_back(about_y(angle));
+  const auto mirror = [](double a, double b) { return 2.0 * a - b; };
+  for (EndCondition ends : {EndCondition::clamp, EndCondition::reflect, EndCondition::phantom}) {
+    const auto rotations = bake(keys, ends, RotationTangents::secant);
+    const auto scalar = catmull_rom_segments(extend_keys<double>(times, angles, ends, 0.0, mirror));
+    for (int step = 0; step <= 400; ++step) {
+      const double t = times.front() + (times.back() - times.front()) * step / 400.0;
+      REQUIRE(angle_between(eval_rotation(rotations, t), about_y(eval_segments(scalar, t))) < 1e-12);
+    }
+  }
+}
+
+TEST_CASE("quaternion spline: tangent names round-trip, and the old name seed still means secant", "[quaternion]") {
+  REQUIRE(parse_rotation_tangents("secant") == RotationTangents::secant);
   REQUIRE(parse_rotation_tangents("log-average") == RotationTangents::log_average);
+  REQUIRE(to_string(RotationTangents::secant) == "secant");
+  REQUIRE(TrackOptions{}.rotation_tangents == RotationTangents::secant);
+  REQUIRE_FALSE(parse_rotation_tangents("tcb").has_value());
+
+  // Old files keep working; the alias parser tells a reader when to warn.
+  REQUIRE(parse_rotation_tangents(kDeprecatedSecantName) == RotationTangents::secant);
+  REQUIRE(parse_deprecated_rotation_tangents("seed") == RotationTangents::secant);
+  REQUIRE_FALSE(parse_deprecated_rotation_tangents("secant").has_value());
+  REQUIRE_FALSE(parse_deprecated_rotation_tangents("log-average").has_value());
+  REQUIRE_FALSE(parse_deprecated_rotation_tangents("tcb").has_value());
+  // The alias stays out of the table that error messages and --help list.
+  for (const auto& entry : kRotationTangents) REQUIRE(entry.name != kDeprecatedSecantName);
 }

@@ -176,7 +176,7 @@ TEST_CASE("path file: wrong types", "[path][errors]") {
 TEST_CASE("path file: unknown enum values list the accepted ones", "[path][errors]") {
   require_error(path_text(R"("ends": "bounce",)"), "ends", "expected one of: clamp, reflect, phantom, loop");
   require_error(path_text(R"("timing": "fast",)"), "timing", "expected one of: keys, constant-speed");
-  require_error(path_text(R"("rotation_tangents": "tcb",)"), "rotation_tangents", "seed, log-average");
+  require_error(path_text(R"("rotation_tangents": "tcb",)"), "rotation_tangents", "secant, log-average");
 }
 
 TEST_CASE("path file: missing and conflicting fields", "[path][errors]") {

@@ -2,7 +2,7 @@
 """Checks docs/path.schema.json against camanim's own reading of path files:
 every path camanim accepts (paths/, fixtures) must validate, and files that break
 the schema's rules (unknown field, both rotation and look_at, loop without period,
-vfov out of range) must not."""
+vfov out of range, unknown enum value) must not."""
 import json
 import pathlib
 import sys
@@ -32,10 +32,18 @@ rejected = {
     "up with rotation": {"keyframes": [{"time": 0, "position": [0, 0, 0], "rotation": [0, 0, 0, 1], "up": [0, 1, 0]},
                                        dict(key, time=1)]},
 }
+# Every rotation_tangents name camanim reads, including the deprecated alias "seed".
+tangent_names = ["secant", "log-average", "seed"]
+for tangents in tangent_names:
+    if not validator.is_valid({"rotation_tangents": tangents, "keyframes": [key, dict(key, time=1)]}):
+        failures += 1
+        print(f"schema rejects rotation_tangents {tangents!r}")
+rejected["unknown rotation_tangents"] = {"rotation_tangents": "tcb", "keyframes": [key, dict(key, time=1)]}
+
 for name, document in rejected.items():
     if validator.is_valid(document):
         failures += 1
         print(f"schema accepts an invalid path: {name}")
 
-print(f"{len(accepted) + len(rejected) - failures} passed, {failures} failed")
+print(f"{len(accepted) + len(tangent_names) + len(rejected) - failures} passed, {failures} failed")
 sys.exit(1 if failures else 0)

@@ -23,7 +23,7 @@ struct CameraKey {
 
 struct TrackOptions {
   EndCondition ends = EndCondition::clamp;
-  RotationTangents rotation_tangents = RotationTangents::seed;
+  RotationTangents rotation_tangents = RotationTangents::secant;
   double period = 0.0;  // loop only: seconds from the first key round to it again
 };
 

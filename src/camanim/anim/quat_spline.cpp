@@ -8,7 +8,14 @@ namespace camanim {
 
 std::string_view to_string(RotationTangents tangents) { return name_in(kRotationTangents, tangents); }
 
-std::optional<RotationTangents> parse_rotation_tangents(std::string_view name) { return value_in(kRotationTangents, name); }
+std::optional<RotationTangents> parse_rotation_tangents(std::string_view name) {
+  if (const auto current = value_in(kRotationTangents, name)) return current;
+  return parse_deprecated_rotation_tangents(name);
+}
+
+std::optional<RotationTangents> parse_deprecated_rotation_tangents(std::string_view name) {
+  return value_in(kDeprecatedRotationTangents, name);
+}
 
 Quat reflect_rotation(const Quat& a, const Quat& b) {
   return glm::normalize(a * glm::conjugate(b) * a);
@@ -43,10 +50,11 @@ std::vector<CubicSegment<Quat>> quaternion_segments(ExtendedKeys<Quat> keys,
     segment.t_end = keys.times[j + 1];
     segment.controls[0] = q[j];
     segment.controls[3] = q[j + 1];
-    if (tangents == RotationTangents::seed) {
+    if (tangents == RotationTangents::secant) {
       const double out_weight = h / (3.0 * (keys.times[j + 1] - keys.times[j - 1]));
       const double in_weight = h / (3.0 * (keys.times[j + 2] - keys.times[j]));
-      // seed: p1 - p0 = 1/6 (c(i+1) - c(i-1)) with a - b -> a b^-1 and k a -> a^k.
+      // The positions' p1 - p0 = (c_{j+1} - c_{j-1}) h_j / (3 (t_{j+1} - t_{j-1})), with
+      // a - b -> a b^-1 and k a -> a^k (docs/splines.md).
       segment.controls[1] = quat_pow(q[j + 1] * glm::conjugate(q[j - 1]), out_weight) * q[j];
       segment.controls[2] =
           glm::conjugate(quat_pow(q[j + 2] * glm::conjugate(q[j]), in_weight)) * q[j + 1];
