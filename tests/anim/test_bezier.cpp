@@ -1,4 +1,5 @@
-// Properties of Bezier curves stated in the seed notes (splines-notes.md).
+// Properties of Bezier curves that the splines rely on (docs/splines.md): de Casteljau
+// equals Bernstein, end derivatives, affine invariance, convex hull, C0/C1 stitching.
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -95,17 +96,17 @@ TEST_CASE("bezier: derivative matches a central finite difference", "[bezier]") 
   }
 }
 
-TEST_CASE("bezier: scalar derivative follows the seed's term-by-term formula", "[bezier]") {
+TEST_CASE("bezier: scalar derivative follows the Bernstein form differentiated term by term", "[bezier]") {
   const std::array<double, 4> p{0.5, -1.0, 2.0, 0.25};
   for (double u : {0.1, 0.4, 0.8}) {
     // d/du sum p_i C(3,i) [i u^(i-1) (1-u)^(3-i) - (3-i) u^i (1-u)^(2-i)]
-    double seed = 0.0;
+    double expected = 0.0;
     for (int i = 0; i <= 3; ++i) {
       const double left = i > 0 ? i * std::pow(u, i - 1) * std::pow(1 - u, 3 - i) : 0.0;
       const double right = i < 3 ? (3 - i) * std::pow(u, i) * std::pow(1 - u, 2 - i) : 0.0;
-      seed += p[static_cast<std::size_t>(i)] * binomial(3, i) * (left - right);
+      expected += p[static_cast<std::size_t>(i)] * binomial(3, i) * (left - right);
     }
-    REQUIRE(bezier_derivative(p, u) == Approx(seed).epsilon(1e-12));
+    REQUIRE(bezier_derivative(p, u) == Approx(expected).epsilon(1e-12));
   }
 }
 

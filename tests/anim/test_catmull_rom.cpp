@@ -1,4 +1,4 @@
-// Catmull-Rom position splines: interpolation, the seed's controls, C1 joins
+// Catmull-Rom position splines: interpolation, the 1/6 rule for even keys, C1 joins
 // for even and uneven keys, and every end condition.
 #include <catch2/catch.hpp>
 
@@ -42,10 +42,10 @@ glm::dvec3 velocity_at(const CubicSegment<glm::dvec3>& segment, double u) {
 
 }  // namespace
 
-TEST_CASE("catmull-rom: evenly spaced keys give exactly the seed's controls", "[catmull-rom]") {
+TEST_CASE("catmull-rom: evenly spaced keys give exactly the 1/6 rule's controls", "[catmull-rom]") {
   Random random(11);
   const Keys keys = random_keys(random, 6, false);
-  // phantom uses the keys as the seed's c(-1)..c(n+1) directly.
+  // phantom uses the keys as c(-1)..c(n+1) directly, with no added neighbours.
   const auto segments = bake(keys, EndCondition::phantom);
   REQUIRE(segments.size() == 3);
   for (std::size_t s = 0; s < segments.size(); ++s) {

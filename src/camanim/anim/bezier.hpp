@@ -1,5 +1,5 @@
-// Bezier curves of any degree, as in the seed notes (splines-notes.md):
-// de Casteljau evaluation, the Bernstein form and the derivative (hodograph).
+// Bezier curves of any degree: de Casteljau evaluation, the Bernstein form and the
+// derivative (hodograph) that the splines are built on (docs/splines.md).
 #pragma once
 
 #include <array>
@@ -10,7 +10,7 @@
 
 namespace camanim {
 
-// (1 - u) a + u b: the seed's blending step for scalars and vectors.
+// (1 - u) a + u b: de Casteljau's blending step for scalars and vectors.
 struct LinearLerp {
   template <class T>
   T operator()(const T& a, const T& b, double u) const {
@@ -19,7 +19,7 @@ struct LinearLerp {
 };
 
 // de Casteljau on a fixed-size control polygon: repeatedly blend neighbours,
-// p_i^{k+1} = lerp(p_i^k, p_{i+1}^k, u), until one point is left (seed: "cubic bezier").
+// p_i^{k+1} = lerp(p_i^k, p_{i+1}^k, u), until one point is left.
 // `lerp` swaps in another geometry (quaternions use (b a^-1)^u a).
 template <class T, std::size_t N, class Lerp = LinearLerp>
 T de_casteljau(const std::array<T, N>& controls, double u, Lerp lerp = {}) {
@@ -58,8 +58,8 @@ T eval_bernstein(std::span<const T> controls, double u) {
   return sum;
 }
 
-// dc/du = n sum_i (p_{i+1} - p_i) B_i^{n-1}(u); for a cubic this gives the seed's
-// c'(0) = 3 (p1 - p0) and c'(1) = 3 (p3 - p2). Degree 0 has derivative zero.
+// dc/du = n sum_i (p_{i+1} - p_i) B_i^{n-1}(u); for a cubic this gives the end
+// tangents c'(0) = 3 (p1 - p0) and c'(1) = 3 (p3 - p2). Degree 0 has derivative zero.
 template <class T>
 T bezier_derivative(std::span<const T> controls, double u) {
   assert(!controls.empty());

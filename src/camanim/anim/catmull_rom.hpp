@@ -1,6 +1,6 @@
-// Catmull-Rom splines through timed keys, baked into cubic Bezier segments
-// (seed: "catmull-rom splines"), for scalars and vectors; quat_spline.hpp reuses
-// the end conditions and segment lookup for rotations.
+// Catmull-Rom splines (Catmull and Rom 1974) through timed keys, baked into cubic
+// Bezier segments, for scalars and vectors; quat_spline.hpp reuses the end
+// conditions and segment lookup for rotations. Derivation in docs/splines.md.
 //
 // Keys c_j at strictly increasing times t_j. Segment j runs from t_j to t_{j+1},
 // h_j = t_{j+1} - t_j, local parameter u = (t - t_j) / h_j in [0, 1].
@@ -10,14 +10,15 @@
 //     p0 = c_j,  p1 = c_j + (h_j / 3) v_j,  p2 = c_{j+1} - (h_j / 3) v_{j+1},  p3 = c_{j+1}
 // Since dc/dt = 3 (p1 - p0) / h_j at u = 0 and 3 (p3 - p2) / h_j at u = 1, both
 // segments meeting at a key have velocity v_j there: C1 in time, even for uneven keys.
-// With evenly spaced keys h_j / (3 (t_{j+1} - t_{j-1})) = 1/6, which is the seed's
+// With evenly spaced keys h_j / (3 (t_{j+1} - t_{j-1})) = 1/6, the textbook rule
 //     p1 - p0 = 1/6 (c(i+1) - c(i-1)),  p3 - p2 = 1/6 (c(i+2) - c(i)).
 //
 // End conditions supply the neighbours c_{-1} and c_n of the first and last key:
 //   clamp    c_{-1} = c_0, c_n = c_{n-1}: the ends ease in at half the secant speed.
 //   reflect  c_{-1} = 2 c_0 - c_1: the curve leaves c_0 heading straight at c_1.
 //   phantom  the first and last keys only shape tangents; the shot runs from the
-//            second key to the second-to-last (the seed's c(-1)..c(n+1)).
+//            second key to the second-to-last: of keys c(-1)..c(n+1)
+//            it passes through c(0)..c(n).
 //   loop     closed: the last key joins the first after the path's period, with
 //            neighbours wrapped around, so the seam is C1 as well.
 // Added neighbours sit one interval beyond the end key (t_{-1} = 2 t_0 - t_1), so
@@ -142,7 +143,7 @@ std::vector<CubicSegment<T>> catmull_rom_segments(const ExtendedKeys<T>& keys) {
     const double t0 = keys.times[j];
     const double t1 = keys.times[j + 1];
     const double h = t1 - t0;
-    // seed: p1 - p0 = 1/6 (c(i+1) - c(i-1)), scaled for uneven spacing (see header).
+    // p1 - p0 = (h_j / 3) v_j: 1/6 (c(i+1) - c(i-1)) for even keys (see header).
     const double out_weight = h / (3.0 * (keys.times[j + 1] - keys.times[j - 1]));
     const double in_weight = h / (3.0 * (keys.times[j + 2] - keys.times[j]));
     CubicSegment<T>& segment = segments[s];

@@ -1,5 +1,5 @@
-// Unit-quaternion operations behind the seed's substitutions: a - b -> a b^-1,
-// k a -> a^k, lerp -> (b a^-1)^u a. Double precision; q and -q are one rotation.
+// Unit-quaternion operations behind the quaternion spline's substitutions: a - b ->
+// a b^-1, k a -> a^k, lerp -> (b a^-1)^u a. Double precision; q and -q are one rotation.
 #pragma once
 
 #include <array>
@@ -27,10 +27,11 @@ glm::dvec3 quat_log(const Quat& q);
 // Inverse of quat_log: exp((theta/2) axis) = (cos(theta/2), sin(theta/2) axis).
 Quat quat_exp(const glm::dvec3& half_angle_axis);
 
-// q^a = exp(a log q), taking the short arc of q first (seed: "1/6 a -> a^(1/6)").
+// q^a = exp(a log q), taking the short arc of q first (the spline's k a -> a^k).
 Quat quat_pow(const Quat& q, double a);
 
-// The seed's quaternion blend (b a^-1)^u a: a at u = 0, b at u = 1, along the short arc.
+// Slerp in the form (b a^-1)^u a, the blend that replaces (1 - u) a + u b in
+// de Casteljau: a at u = 0, b at u = 1, along the short arc.
 Quat quat_lerp(const Quat& a, const Quat& b, double u);
 
 // Rotation angle (radians, in [0, pi]) from a to b, ignoring the sign of either.
