@@ -1,5 +1,5 @@
 // Texture decoding for the glTF loader: any format OpenImageIO reads (PNG, JPEG,
-// WebP, ...), from memory or a file, into the 8-bit RGBA TextureImage of scene.hpp.
+// WebP, ...), from memory or a file, into the 8-bit RGBA TextureImage of texture_image.hpp.
 #pragma once
 
 #include <cstdint>
@@ -7,7 +7,7 @@
 #include <span>
 #include <string>
 
-#include "camanim/scene/scene.hpp"
+#include "camanim/image/texture_image.hpp"
 
 namespace camanim {
 

@@ -10,16 +10,9 @@
 
 #include <glm/glm.hpp>
 
-namespace camanim {
+#include "camanim/image/texture_image.hpp"
 
-// A decoded texture image, 8 bits per channel, always expanded to RGBA.
-// Texels are raw (not yet sRGB-decoded): the material slot decides the decoding.
-struct TextureImage {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgba;  // width * height * 4, row 0 at the top (as glTF UVs expect)
-  std::string name;                // uri or image name, for messages
-};
+namespace camanim {
 
 enum class WrapMode : std::uint8_t { repeat, clamp_to_edge, mirrored_repeat };
 enum class FilterMode : std::uint8_t { nearest, linear };
