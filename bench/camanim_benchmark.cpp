@@ -33,7 +33,7 @@
 #include "camanim/path/path_file.hpp"
 #include "camanim/render/renderer.hpp"
 #include "camanim/scene/gltf_loader.hpp"
-#include "camanim/sequence/render_job.hpp"
+#include "camanim/pipeline/render_job.hpp"
 #include "camanim/sequence/shot.hpp"
 #include "generated_scene.hpp"
 
@@ -131,11 +131,9 @@ FrameCamera make_camera(const CameraChoice& choice, const Resolution& resolution
   return make_frame_camera(pose, resolution.width, resolution.height);
 }
 
-RenderSettings settings_for(Integrator integrator, const Resolution& resolution, int spp, int max_bounces) {
+RenderSettings settings_for(Integrator integrator, int spp, int max_bounces) {
   RenderSettings settings;
   settings.integrator = integrator;
-  settings.width = resolution.width;
-  settings.height = resolution.height;
   settings.spp = spp;
   settings.max_bounces = max_bounces;
   return settings;
@@ -182,7 +180,7 @@ struct Prepared {
 Prepared prepare(const Scene& scene, const RenderSettings& settings) {
   const auto start = Clock::now();
   Prepared prepared;
-  prepared.scene = std::make_unique<RenderScene>(scene, settings);
+  prepared.scene = std::make_unique<RenderScene>(scene, settings.lighting);
   prepared.wall_seconds = seconds_since(start);
   return prepared;
 }
@@ -224,7 +222,7 @@ void bench_scene(const std::string& scene_file, const CameraChoice& choice, cons
 
   const Loaded loaded = load_scene(scene_file);
   print("load_s", fixed(loaded.load_seconds));
-  const RenderSettings eyelight = settings_for(Integrator::eyelight, resolution, 1, 4);
+  const RenderSettings eyelight = settings_for(Integrator::eyelight, 1, 4);
   const Prepared prepared = prepare(loaded.scene, eyelight);
   print_build(prepared);
 
@@ -235,14 +233,14 @@ void bench_scene(const std::string& scene_file, const CameraChoice& choice, cons
                                     " (" + std::to_string(o.warmup) + " warm-up, " + std::to_string(o.frames) +
                                     " timed frames, " + std::to_string(eye.rays_per_frame) + " rays/frame)");
 
-  const RenderSettings preview = settings_for(Integrator::preview, resolution, 0, 4);
+  const RenderSettings preview = settings_for(Integrator::preview, 0, 4);
   const FrameTimes pre = time_frames(*prepared.scene, camera, preview, 1, o.preview_frames);
   const Summary pre_s = summarize(pre.seconds);
   print("preview_s_per_frame", "best " + fixed(pre_s.best) + " median " + fixed(pre_s.median) + " (spp " +
                                    std::to_string(preview.samples_per_pixel()) + ", " +
                                    fixed(static_cast<double>(pre.rays_per_frame) / 1e6 / pre_s.best, 2) + " Mrays/s)");
 
-  const RenderSettings path = settings_for(Integrator::path, resolution, o.path_spp, o.path_bounces);
+  const RenderSettings path = settings_for(Integrator::path, o.path_spp, o.path_bounces);
   const FrameTimes pt = time_frames(*prepared.scene, camera, path, 0, o.path_frames);
   const Summary pt_s = summarize(pt.seconds);
   print("path_s_per_frame", "best " + fixed(pt_s.best) + " (spp " + std::to_string(o.path_spp) + ", max bounces " +
@@ -310,7 +308,7 @@ int run_eyelight(EyelightOptions o) {
   std::string camera_text;
   const FrameCamera camera = make_camera(o.camera, resolution, &camera_text);
   const Loaded loaded = load_scene(o.scene);
-  const RenderSettings settings = settings_for(Integrator::eyelight, resolution, 1, 4);
+  const RenderSettings settings = settings_for(Integrator::eyelight, 1, 4);
   const Prepared prepared = prepare(loaded.scene, settings);
   const FrameTimes times = time_frames(*prepared.scene, camera, settings, o.warmup, o.frames);
   const Summary s = summarize(times.seconds);
@@ -347,7 +345,7 @@ int run_big(const BigOptions& o) {
   print("generate_s", fixed(seconds_since(start)));
   print("rss_after_generate_mib", fixed(current_rss_mib(), 1));
 
-  const RenderSettings settings = settings_for(Integrator::preview, resolution, o.spp, 4);
+  const RenderSettings settings = settings_for(Integrator::preview, o.spp, 4);
   const Prepared prepared = prepare(scene, settings);
   print_build(prepared);
   print("rss_after_build_mib", fixed(current_rss_mib(), 1));
@@ -402,20 +400,20 @@ int run_sequence(const SequenceOptions& o) {
   const Resolution resolution = parse_resolution(o.resolution);
   std::filesystem::create_directories(o.output_dir);
   RenderJob job;
-  job.scene_file = o.scene;
-  job.path_file = stretched_path(o.path, o.frames, o.output_dir);
-  job.output_pattern = (std::filesystem::path(o.output_dir) / "frame_####.png").string();
-  job.frames = "0-" + std::to_string(o.frames - 1);
-  job.width = resolution.width;
-  job.height = resolution.height;
+  job.shot.scene_file = o.scene;
+  job.shot.path_file = stretched_path(o.path, o.frames, o.output_dir);
+  job.output.pattern = (std::filesystem::path(o.output_dir) / "frame_####.png").string();
+  job.shot.frames = "0-" + std::to_string(o.frames - 1);
+  job.shot.width = resolution.width;
+  job.shot.height = resolution.height;
   const std::optional<Integrator> integrator = parse_integrator(o.integrator);
   if (!integrator) throw InputError(located_message("", "--integrator", "unknown integrator '" + o.integrator + "'"));
-  job.settings.integrator = *integrator;
-  job.settings.spp = o.spp;
-  job.threads = o.threads;
-  job.overwrite = true;
+  job.shot.settings.integrator = *integrator;
+  job.shot.settings.spp = o.spp;
+  job.shot.threads = o.threads;
+  job.output.overwrite = true;
   std::ostringstream log;  // progress lines are not wanted here
-  const RenderReport report = run_render_job(job, log, false);
+  const RenderReport report = run_render_job(job, log, false, std::cout);
 
   const double outside = report.total_seconds - report.render_seconds;
   const double other = outside - report.load_seconds - report.build_seconds - report.write_seconds;

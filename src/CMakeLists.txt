@@ -18,6 +18,7 @@ if(CAMANIM_RENDERING)
   add_subdirectory(camanim/scene)
   add_subdirectory(camanim/render)
   add_subdirectory(camanim/overlay)
+  add_subdirectory(camanim/pipeline)
   add_subdirectory(camanim/regress)
 endif()
 

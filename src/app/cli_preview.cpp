@@ -4,7 +4,7 @@
 
 #include "app/commands.hpp"
 #include "camanim/base/errors.hpp"
-#include "camanim/overlay/preview_job.hpp"
+#include "camanim/pipeline/preview_job.hpp"
 
 namespace camanim::app {
 
@@ -64,8 +64,8 @@ void add_preview_command(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<PreviewOptions>();
   PreviewJob& job = o->job;
   CLI::App* command = app.add_subcommand("preview", "Draw a camera path over quick renders of the scene: overviews, frame overlays, a contact sheet");
-  command->add_option("SCENE", job.scene_file, "glTF 2.0 scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
-  command->add_option("PATH", job.path_file, "Camera path file (JSON)")->required()->check(CLI::ExistingFile);
+  command->add_option("SCENE", job.shot.scene_file, "glTF 2.0 scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
+  command->add_option("PATH", job.shot.path_file, "Camera path file (JSON)")->required()->check(CLI::ExistingFile);
   command->add_option("-o,--output", job.output_dir,
                       "Output directory: overview_top.png, overview_side.png, overview_three_quarter.png "
                       "(or overview_camera.png), frame_####.png, contact_sheet.png")
@@ -97,10 +97,10 @@ void add_preview_command(CLI::App& app, CommandAction& action) {
   command->add_option("--thumbnail-width", job.thumbnail_width, "Contact sheet: thumbnail width in pixels")
       ->check(CLI::Range(16, 4096))
       ->capture_default_str();
-  command->add_option("--spp", job.spp, "Samples per pixel of the preview renders (default 4)")->check(CLI::Range(1, 1 << 16));
-  command->add_option("--threads", job.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096))->capture_default_str();
-  command->add_option("--scene", job.scene_index, "glTF scene index (default: the file's default scene)");
-  command->add_flag("--lenient", job.lenient, "Render with missing textures (warn instead of failing)");
+  command->add_option("--spp", job.shot.settings.spp, "Samples per pixel of the preview renders (default 4)")->check(CLI::Range(1, 1 << 16));
+  command->add_option("--threads", job.shot.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096))->capture_default_str();
+  command->add_option("--scene", job.shot.scene_index, "glTF scene index (default: the file's default scene)");
+  command->add_flag("--lenient", job.shot.lenient, "Render with missing textures (warn instead of failing)");
   command->add_flag("--overwrite", job.overwrite, "Replace existing files in OUT (otherwise they are an error)");
   command->footer(
       "Renders with the fast preview integrator. Parts of the path that scene geometry hides from a view are "

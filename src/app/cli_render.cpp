@@ -6,7 +6,7 @@
 
 #include "app/commands.hpp"
 #include "camanim/base/errors.hpp"
-#include "camanim/sequence/render_job.hpp"
+#include "camanim/pipeline/render_job.hpp"
 
 namespace camanim::app {
 
@@ -26,17 +26,24 @@ std::string integrator_help() {
   return text;
 }
 
+// Choice options start from the ShotSpec defaults, the ones manifests use too.
 struct RenderOptions {
   RenderJob job;
   std::string resolution;
-  std::string integrator = "path";
-  std::string tone_map = "aces";
+  std::string integrator{to_string(job.shot.settings.integrator)};
+  std::string tone_map{to_string(job.shot.output.tone_map)};
   std::string aovs;
-  std::string environment = "sky";
+  std::string environment{to_string(job.shot.settings.lighting.environment.kind)};
   std::vector<float> environment_color;
   std::string pixel;
   std::string overlay;
 };
+
+std::vector<std::string> name_list(const auto& table) {
+  std::vector<std::string> list;
+  for (const auto& info : table) list.emplace_back(info.name);
+  return list;
+}
 
 std::pair<int, int> parse_pair(const std::string& text, char separator, const std::string& option) {
   std::istringstream stream(text);
@@ -49,38 +56,31 @@ std::pair<int, int> parse_pair(const std::string& text, char separator, const st
 }
 
 void apply_options(RenderOptions& o) {
-  RenderJob& job = o.job;
+  ShotSpec& shot = o.job.shot;
   if (!o.resolution.empty()) {
     const auto [w, h] = parse_pair(o.resolution, 'x', "--resolution");
-    job.width = w;
-    job.height = h;
+    shot.width = w;
+    shot.height = h;
   }
-  job.settings.integrator = *parse_integrator(o.integrator);
-  job.output.tone_map = *parse_tone_map(o.tone_map);
+  shot.settings.integrator = *parse_integrator(o.integrator);
+  shot.output.tone_map = *parse_tone_map(o.tone_map);
   std::istringstream aovs(o.aovs);
   for (std::string aov; std::getline(aovs, aov, ',');) {
-    if (aov == "depth") job.settings.aov_depth = true;
-    else if (aov == "normal") job.settings.aov_normal = true;
-    else if (aov == "albedo") job.settings.aov_albedo = true;
-    else if (aov == "alpha") job.output.write_alpha = true;
+    if (aov == "depth") shot.settings.aov_depth = true;
+    else if (aov == "normal") shot.settings.aov_normal = true;
+    else if (aov == "albedo") shot.settings.aov_albedo = true;
+    else if (aov == "alpha") shot.output.write_alpha = true;
     else if (!aov.empty())
       throw InputError(located_message("", "--aov", "unknown '" + aov + "' (expected depth, normal, albedo, alpha)"));
   }
-  EnvironmentSettings& environment = job.settings.environment;
-  if (o.environment == "sky") {
-    environment.kind = EnvironmentKind::sky;
-  } else if (o.environment == "constant") {
-    environment.kind = EnvironmentKind::constant;
-  } else {
-    environment.kind = EnvironmentKind::map;
-    environment.map = o.environment;
-  }
+  EnvironmentSettings& environment = shot.settings.lighting.environment;
+  environment = environment_from_text(o.environment, environment);
   if (!o.environment_color.empty()) {
     if (o.environment_color.size() != 3) throw InputError(located_message("", "--environment-color", "expected R,G,B"));
     environment.color = {o.environment_color[0], o.environment_color[1], o.environment_color[2]};
   }
-  if (!o.pixel.empty()) job.pixel = parse_pair(o.pixel, ',', "--pixel");
-  job.overlay_path = o.overlay == "path";
+  if (!o.pixel.empty()) o.job.pixel = parse_pair(o.pixel, ',', "--pixel");
+  o.job.output.overlay_path = o.overlay == "path";
 }
 
 }  // namespace
@@ -88,48 +88,48 @@ void apply_options(RenderOptions& o) {
 void add_render_command(CLI::App& app, CommandAction& action) {
   auto o = std::make_shared<RenderOptions>();
   RenderJob& job = o->job;
-  job.output.write_alpha = false;
+  ShotSpec& shot = job.shot;
   CLI::App* command = app.add_subcommand("render", "Render a camera path through a glTF scene to an image sequence");
-  command->add_option("SCENE", job.scene_file, "glTF 2.0 scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
-  command->add_option("PATH", job.path_file, "Camera path file (JSON)")->required()->check(CLI::ExistingFile);
-  command->add_option("-o,--output", job.output_pattern,
+  command->add_option("SCENE", shot.scene_file, "glTF 2.0 scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
+  command->add_option("PATH", shot.path_file, "Camera path file (JSON)")->required()->check(CLI::ExistingFile);
+  command->add_option("-o,--output", job.output.pattern,
                       "Output pattern with #### or %04d for the frame number; the extension picks the format "
                       "(png, exr, jpg, tif)")
       ->required();
-  command->add_option("--frames", job.frames, "Frames to render, e.g. 0-100,120,200-300:5 (default: all; frames count from 0)");
+  command->add_option("--frames", shot.frames, "Frames to render, e.g. 0-100,120,200-300:5 (default: all; frames count from 0)");
   command->add_option("--resolution", o->resolution, "WxH (default: the path's resolution)");
   command->add_option("--integrator", o->integrator, integrator_help())
-      ->check(CLI::IsMember({"preview", "path", "eyelight", "ao"}))
+      ->check(CLI::IsMember(name_list(kIntegrators)))
       ->capture_default_str();
-  command->add_option("--spp", job.settings.spp, "Samples per pixel (default: per integrator)")->check(CLI::Range(1, 1 << 20));
-  command->add_option("--max-bounces", job.settings.max_bounces, "Path tracing: scattering events per path")
+  command->add_option("--spp", shot.settings.spp, "Samples per pixel (default: per integrator)")->check(CLI::Range(1, 1 << 20));
+  command->add_option("--max-bounces", shot.settings.max_bounces, "Path tracing: scattering events per path")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
-  command->add_option("--threads", job.threads, "Worker threads (0 = all cores); never changes the pixels")
+  command->add_option("--threads", shot.threads, "Worker threads (0 = all cores); never changes the pixels")
       ->check(CLI::Range(0, 4096))
       ->capture_default_str();
-  command->add_option("--seed", job.settings.seed, "Random seed")->capture_default_str();
-  command->add_flag("--skip-existing", job.skip_existing,
+  command->add_option("--seed", shot.settings.seed, "Random seed")->capture_default_str();
+  command->add_flag("--skip-existing", job.output.skip_existing,
                     "Keep frames whose stored fingerprint (scene, path, settings, frame) matches; re-render stale ones");
-  command->add_flag("--overwrite", job.overwrite, "Replace existing frames (otherwise existing files are an error)");
+  command->add_flag("--overwrite", job.output.overwrite, "Replace existing frames (otherwise existing files are an error)");
   command->add_option("--aov", o->aovs, "Extra outputs: depth,normal,albedo,alpha (EXR channels, or .<aov>.exr files)");
   command->add_option("--tonemap", o->tone_map, "Tone map for 8/16-bit outputs: " + names(kToneMaps))
-      ->check(CLI::IsMember({"none", "aces", "reinhard"}))
+      ->check(CLI::IsMember(name_list(kToneMaps)))
       ->capture_default_str();
-  command->add_option("--exposure", job.output.exposure_ev, "Exposure in stops (EV)")->capture_default_str();
-  command->add_option("--bits", job.output.bits, "Bits per channel: png/tif 8 or 16, exr 16 (half) or 32 (float)");
+  command->add_option("--exposure", shot.output.exposure_ev, "Exposure in stops (EV)")->capture_default_str();
+  command->add_option("--bits", shot.output.bits, "Bits per channel: png/tif 8 or 16, exr 16 (half) or 32 (float)");
   command->add_option("--environment", o->environment, "sky, constant, or an equirectangular HDR/EXR file")
       ->capture_default_str();
   command->add_option("--environment-color", o->environment_color, "R,G,B tint (linear)")->delimiter(',');
-  command->add_option("--environment-intensity", job.settings.environment.intensity, "Environment multiplier")
+  command->add_option("--environment-intensity", shot.settings.lighting.environment.intensity, "Environment multiplier")
       ->capture_default_str();
-  command->add_option("--environment-rotation", job.settings.environment.rotation_degrees, "Degrees about +Y");
-  command->add_flag("!--no-default-sun", job.settings.default_sun, "Do not add a sun to scenes without lights");
-  command->add_option("--clamp", job.settings.clamp_indirect, "Largest indirect contribution per path, as in Cycles (0 = off)")
+  command->add_option("--environment-rotation", shot.settings.lighting.environment.rotation_degrees, "Degrees about +Y");
+  command->add_flag("!--no-default-sun", shot.settings.lighting.default_sun, "Do not add a sun to scenes without lights");
+  command->add_option("--clamp", shot.settings.clamp_indirect, "Largest indirect contribution per path, as in Cycles (0 = off)")
       ->capture_default_str();
-  command->add_option("--ao-distance", job.settings.ao_distance, "Occlusion reach in scene units (default 10% of the scene)");
-  command->add_option("--scene", job.scene_index, "glTF scene index (default: the file's default scene)");
-  command->add_flag("--lenient", job.lenient, "Render with missing textures (warn instead of failing)");
+  command->add_option("--ao-distance", shot.settings.ao_distance, "Occlusion reach in scene units (default 10% of the scene)");
+  command->add_option("--scene", shot.scene_index, "glTF scene index (default: the file's default scene)");
+  command->add_flag("--lenient", shot.lenient, "Render with missing textures (warn instead of failing)");
   command->add_option("--overlay", o->overlay,
                       "path: draw the upcoming path, the next keys and a frame/time stamp into the frames (review copies)")
       ->check(CLI::IsMember({"path"}));
@@ -141,7 +141,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   command->callback([o, &action] {
     action = [o] {
       apply_options(*o);
-      run_render_job(o->job, std::cerr, isatty(STDERR_FILENO) != 0);
+      run_render_job(o->job, std::cerr, isatty(STDERR_FILENO) != 0, std::cout);
       return static_cast<int>(ExitCode::ok);
     };
   });

@@ -21,6 +21,7 @@
 
 #include "camanim/base/errors.hpp"
 #include "camanim/image/frame_output.hpp"
+#include "camanim/image/srgb.hpp"
 
 using namespace camanim;
 namespace fs = std::filesystem;

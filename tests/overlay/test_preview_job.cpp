@@ -12,7 +12,7 @@
 
 #include "camanim/base/errors.hpp"
 #include "camanim/overlay/path_plot.hpp"
-#include "camanim/overlay/preview_job.hpp"
+#include "camanim/pipeline/preview_job.hpp"
 
 using namespace camanim;
 using Catch::Matchers::Contains;
@@ -42,12 +42,12 @@ class TempDir {
 
 PreviewJob small_job(const fs::path& out) {
   PreviewJob job;
-  job.scene_file = fs::path(CAMANIM_SOURCE_DIR) / "scenes" / "colonnade.glb";
-  job.path_file = fs::path(CAMANIM_SOURCE_DIR) / "paths" / "flythrough.json";
+  job.shot.scene_file = fs::path(CAMANIM_SOURCE_DIR) / "scenes" / "colonnade.glb";
+  job.shot.path_file = fs::path(CAMANIM_SOURCE_DIR) / "paths" / "flythrough.json";
   job.output_dir = out;
   job.width = 96;
   job.height = 54;
-  job.spp = 1;
+  job.shot.settings.spp = 1;
   job.thumbnail_width = 32;
   job.sheet_every = 96;
   return job;
@@ -101,7 +101,7 @@ TEST_CASE("overlay: a path that never moves is drawn as one point, with a warnin
       {"time": 0, "position": [0, 1.7, 10], "look_at": [0, 1.5, 0]},
       {"time": 2, "position": [0, 1.7, 10], "look_at": [2, 1.5, 0]}]})");
   PreviewJob job = small_job(dir / "out");
-  job.path_file = path_file;
+  job.shot.path_file = path_file;
   job.frames = std::string(1, '0');  // not = "0": GCC 12 warns (-Wrestrict, a false positive)
   std::ostringstream log;
   const PreviewReport report = run_preview_job(job, log);

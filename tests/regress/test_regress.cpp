@@ -219,10 +219,10 @@ TEST_CASE("regress: manifests are validated with located messages", "[regress]")
       "cases": [{"name": "a", "path": "p.json", "scene": "s.glb", "thresholds": {"fail_percent": 2}}]})");
   const Manifest m = load_manifest(dir.path / "defaults.json");
   REQUIRE(m.cases.size() == 1);
-  CHECK(m.cases[0].settings.spp == 3);
+  CHECK(m.cases[0].shot.settings.spp == 3);
   CHECK(m.cases[0].thresholds.fail == 0.5);
   CHECK(m.cases[0].thresholds.fail_percent == 2.0);
-  CHECK(m.cases[0].path == (dir.path / "p.json").lexically_normal());
+  CHECK(m.cases[0].shot.path_file == (dir.path / "p.json").lexically_normal());
   CHECK(m.cases[0].reference == (dir.path / "a").lexically_normal());
   CHECK_THROWS_WITH(run(dir.path / "defaults.json", false), Catch::Contains("no such file"));
 }

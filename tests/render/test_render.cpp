@@ -23,11 +23,9 @@ FrameCamera looking_at_origin(double distance, double vfov, int width, int heigh
 
 RenderSettings furnace_settings() {
   RenderSettings settings;
-  settings.width = 64;
-  settings.height = 64;
-  settings.environment.kind = EnvironmentKind::constant;
-  settings.environment.color = glm::vec3(1.0f);
-  settings.default_sun = false;
+  settings.lighting.environment.kind = EnvironmentKind::constant;
+  settings.lighting.environment.color = glm::vec3(1.0f);
+  settings.lighting.default_sun = false;
   settings.clamp_indirect = 0.0f;
   settings.max_bounces = 8;
   return settings;
@@ -55,7 +53,7 @@ TEST_CASE("render: white furnace: a white diffuse sphere under uniform light nea
   const Scene scene = testing::single_mesh_scene(testing::make_sphere(1.0f), white);
   RenderSettings settings = furnace_settings();
   settings.spp = 64;
-  const RenderScene render_scene(scene, settings);
+  const RenderScene render_scene(scene, settings.lighting);
   const FrameBuffer frame = render_frame(render_scene, looking_at_origin(4.0, 40.0, 64, 64), settings, 0);
   // Convex, so no interreflection: the mean is the BRDF's directional albedo (about 0.97,
   // the rest lost by single-scattering GGX), never more than the light it receives.
@@ -73,7 +71,7 @@ TEST_CASE("render: furnace with albedo 0.5 reflects half the light", "[render]")
   const Scene scene = testing::single_mesh_scene(testing::make_sphere(1.0f), grey);
   RenderSettings settings = furnace_settings();
   settings.spp = 64;
-  const RenderScene render_scene(scene, settings);
+  const RenderScene render_scene(scene, settings.lighting);
   const double mean = covered_mean(render_frame(render_scene, looking_at_origin(4.0, 40.0, 64, 64), settings, 0), 1);
   // (1 - F) * 0.5 from the diffuse lobe plus the 4% specular layer: between 0.5 and 0.56.
   REQUIRE(mean > 0.49);
@@ -90,9 +88,9 @@ TEST_CASE("render: inside a closed emissive sphere radiance adds up bounce by bo
   glowing.emissive_factor = glm::vec3(0.5f);
   const Scene scene = testing::single_mesh_scene(testing::make_sphere(5.0f, 24, 48, true), glowing);
   RenderSettings settings = furnace_settings();
-  settings.environment.color = glm::vec3(0.0f);
+  settings.lighting.environment.color = glm::vec3(0.0f);
   settings.spp = 16;
-  const RenderScene render_scene(scene, settings);
+  const RenderScene render_scene(scene, settings.lighting);
   const double mean = covered_mean(render_frame(render_scene, looking_at_origin(0.5, 60.0, 32, 32), settings, 0), 0);
   REQUIRE(mean >= 0.5);
   REQUIRE(mean < 0.55);
@@ -104,8 +102,7 @@ TEST_CASE("render: a sphere's silhouette covers the analytic projected area", "[
   RenderSettings settings = furnace_settings();
   settings.integrator = Integrator::eyelight;
   settings.spp = 16;
-  settings.width = settings.height = 128;
-  const RenderScene render_scene(scene, settings);
+  const RenderScene render_scene(scene, settings.lighting);
   const double distance = 5.0, vfov = 30.0;
   const FrameBuffer frame = render_frame(render_scene, looking_at_origin(distance, vfov, 128, 128), settings, 0);
   double coverage = 0.0;
@@ -121,15 +118,13 @@ TEST_CASE("render: pixels are identical for 1 and 2 threads, and render_pixel re
   for (Integrator integrator : {Integrator::path, Integrator::preview, Integrator::eyelight}) {
     RenderSettings settings;
     settings.integrator = integrator;
-    settings.width = 96;
-    settings.height = 54;
     settings.spp = 2;
-    const RenderScene render_scene(scene, settings);
+    const RenderScene render_scene(scene, settings.lighting);
     CameraPose pose;
     pose.position = {0.0, 1.7, 12.0};
     pose.rotation = look_at_rotation(pose.position, {0.0, 1.5, 0.0}, {0, 1, 0}, 0.0);
     pose.vfov_degrees = 50.0;
-    const FrameCamera camera = make_frame_camera(pose, settings.width, settings.height);
+    const FrameCamera camera = make_frame_camera(pose, 96, 54);
     FrameBuffer one, two;
     {
       const ThreadLimit limit(1);

@@ -15,13 +15,28 @@ std::string format_double(double value) {
   return std::string(buffer.data(), result.ptr);
 }
 
-std::string first_line(const std::string& text) {
+std::string first_line(const std::string& text, std::string_view fallback) {
   std::size_t begin = text.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos) return {};
+  if (begin == std::string::npos) return std::string(fallback);
   std::size_t end = text.find_first_of("\r\n", begin);
   std::string line = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
   while (!line.empty() && (line.back() == ' ' || line.back() == '\t')) line.pop_back();
   return line;
+}
+
+KeyValueText& KeyValueText::add(std::string_view key, std::string_view value) {
+  if (!text_.empty()) text_ += ' ';
+  text_ += key;
+  text_ += '=';
+  text_ += value;
+  return *this;
+}
+
+KeyValueText& KeyValueText::append(std::string_view pairs) {
+  if (pairs.empty()) return *this;
+  if (!text_.empty()) text_ += ' ';
+  text_ += pairs;
+  return *this;
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {

@@ -11,8 +11,21 @@ namespace camanim {
 // Shortest decimal text that reads back as exactly the same double.
 std::string format_double(double value);
 
-// First non-empty line of a library message, without trailing blanks (one-line errors).
-std::string first_line(const std::string& text);
+// First non-empty line of a library message, without trailing blanks (one-line
+// errors), or `fallback` when the message is empty.
+std::string first_line(const std::string& text, std::string_view fallback = {});
+
+// "key=value key=value ...": one-line settings descriptions for headers and fingerprints.
+class KeyValueText {
+ public:
+  KeyValueText& add(std::string_view key, std::string_view value);
+  // Appends another description's pairs.
+  KeyValueText& append(std::string_view pairs);
+  const std::string& str() const { return text_; }
+
+ private:
+  std::string text_;
+};
 
 // Levenshtein distance between two strings (byte-wise).
 std::size_t edit_distance(std::string_view a, std::string_view b);

@@ -3,43 +3,22 @@
 #include "camanim/image/compare.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <sstream>
-#include <system_error>
-
-#include <unistd.h>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include "camanim/base/errors.hpp"
+#include "camanim/base/files.hpp"
 #include "camanim/base/text.hpp"
+#include "camanim/image/srgb.hpp"
 
 namespace camanim {
 namespace fs = std::filesystem;
 
 namespace {
-
-float srgb_eotf(float encoded) {
-  if (encoded <= 0.04045f) return encoded / 12.92f;
-  return std::pow((encoded + 0.055f) / 1.055f, 2.4f);
-}
-
-double srgb_encode(double linear) {
-  const double y = std::clamp(linear, 0.0, 1.0);
-  return y <= 0.0031308 ? 12.92 * y : 1.055 * std::pow(y, 1.0 / 2.4) - 0.055;
-}
-
-bool is_alpha_name(const std::string& name) { return name == "A" || name == "a" || name == "alpha"; }
-
-std::string first_line(const std::string& text, const char* fallback) {
-  const std::size_t begin = text.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos) return fallback;
-  const std::size_t end = text.find_first_of("\r\n", begin);
-  return text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-}
 
 OIIO::ImageBuf to_image_buf(const LinearImage& image) {
   OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
@@ -60,7 +39,7 @@ void check_same_shape(const LinearImage& a, const LinearImage& b) {
 int colour_channels(const LinearImage& image) {
   int count = 0;
   for (int c = 0; c < image.channels && count < 3; ++c) {
-    const bool alpha = c < static_cast<int>(image.channel_names.size()) && is_alpha_name(image.channel_names[c]);
+    const bool alpha = c < static_cast<int>(image.channel_names.size()) && is_alpha_channel_name(image.channel_names[c]);
     if (!alpha) ++count;
   }
   return std::max(count, 1);
@@ -72,8 +51,8 @@ std::vector<double> luma(const LinearImage& image) {
   const bool rgb = colour_channels(image) >= 3;
   for (std::size_t i = 0; i < pixels; ++i) {
     const float* p = &image.pixels[i * image.channels];
-    out[i] = rgb ? 0.2126 * srgb_encode(p[0]) + 0.7152 * srgb_encode(p[1]) + 0.0722 * srgb_encode(p[2])
-                 : srgb_encode(p[0]);
+    const auto encoded = [p](int c) { return srgb_oetf(static_cast<double>(p[c])); };
+    out[i] = rgb ? 0.2126 * encoded(0) + 0.7152 * encoded(1) + 0.0722 * encoded(2) : encoded(0);
   }
   return out;
 }
@@ -116,36 +95,6 @@ std::string format_short(double value) {
 }
 
 }  // namespace
-
-LinearImage read_linear_image(const fs::path& file) {
-  auto input = OIIO::ImageInput::open(file.string());
-  if (!input) throw InputError(located_message(file.string(), "", "cannot read image: " + first_line(OIIO::geterror(), "unknown error")));
-  const OIIO::ImageSpec& spec = input->spec();
-  LinearImage image;
-  image.width = spec.width;
-  image.height = spec.height;
-  image.channels = spec.nchannels;
-  if (image.width < 1 || image.height < 1 || image.channels < 1 || spec.depth > 1)
-    throw InputError(located_message(file.string(), "", "not a 2D image with pixels"));
-  image.channel_names = spec.channelnames;
-  image.pixels.resize(static_cast<std::size_t>(image.width) * image.height * image.channels);
-  if (!input->read_image(0, 0, 0, image.channels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
-    throw InputError(located_message(file.string(), "", "cannot decode image: " + first_line(input->geterror(), "unknown error")));
-  input->close();
-  const std::string colour_space = spec.get_string_attribute("oiio:ColorSpace");
-  const bool is_float = spec.format.basetype == OIIO::TypeDesc::FLOAT || spec.format.basetype == OIIO::TypeDesc::HALF ||
-                        spec.format.basetype == OIIO::TypeDesc::DOUBLE;
-  image.display_encoded = !is_float && colour_space != "Linear" && colour_space != "linear";
-  if (image.display_encoded) {
-    for (int c = 0; c < image.channels; ++c) {
-      if (c == spec.alpha_channel || (c < static_cast<int>(image.channel_names.size()) && is_alpha_name(image.channel_names[c])))
-        continue;
-      for (std::size_t i = static_cast<std::size_t>(c); i < image.pixels.size(); i += static_cast<std::size_t>(image.channels))
-        image.pixels[i] = srgb_eotf(image.pixels[i]);
-    }
-  }
-  return image;
-}
 
 double ssim_luma(const LinearImage& a, const LinearImage& b) {
   check_same_shape(a, b);
@@ -230,33 +179,20 @@ void write_diff_image(const fs::path& file, const LinearImage& a, const LinearIm
     for (int c = 0; c < 3; ++c) {
       const int source = std::min(c, colours - 1);
       const float difference = std::abs(a.pixels[i * a.channels + source] - b.pixels[i * b.channels + source]);
-      rgb[i * 3 + c] = std::min(1.0f, static_cast<float>(srgb_encode(difference * scale)));
+      rgb[i * 3 + c] = std::min(1.0f, static_cast<float>(srgb_oetf(difference * scale)));
     }
 
-  static std::atomic<unsigned> counter{0};
-  std::error_code error;
-  if (!file.parent_path().empty()) fs::create_directories(file.parent_path(), error);
-  std::string name = ".";  // appended piecewise: GCC 12 misreports "." + std::string under -Wrestrict
-  name += file.stem().string();
-  name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  name += file.extension().string();
-  const fs::path temporary = file.parent_path() / name;
+  create_parent_folders(file);
+  AtomicFiles pending;
+  const fs::path temporary = pending.add(file);
   auto output = OIIO::ImageOutput::create(temporary.string());
   if (!output) throw OutputError(located_message(file.string(), "", "cannot write image: " + first_line(OIIO::geterror(), "unknown format")));
   OIIO::ImageSpec spec(a.width, a.height, 3, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", "sRGB");
   spec.attribute("Software", std::string("camanim ") + CAMANIM_VERSION);
   const bool ok = output->open(temporary.string(), spec) && output->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) && output->close();
-  if (!ok) {
-    const std::string problem = first_line(output->geterror(), "encoder error");
-    fs::remove(temporary, error);
-    throw OutputError(located_message(file.string(), "", "cannot write image: " + problem));
-  }
-  fs::rename(temporary, file, error);
-  if (error) {
-    fs::remove(temporary, error);
-    throw OutputError(located_message(file.string(), "", "cannot write image: " + error.message()));
-  }
+  if (!ok) throw OutputError(located_message(file.string(), "", "cannot write image: " + first_line(output->geterror(), "encoder error")));
+  pending.commit();
 }
 
 }  // namespace camanim

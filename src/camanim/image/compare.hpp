@@ -14,22 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "camanim/image/linear_image.hpp"
+
 namespace camanim {
-
-// A decoded image in linear values, row 0 at the top, `channels` floats per pixel.
-struct LinearImage {
-  int width = 0, height = 0, channels = 0;
-  std::vector<float> pixels;
-  std::vector<std::string> channel_names;  // e.g. R G B A
-  bool display_encoded = false;            // the file held sRGB-encoded values (decoded here)
-};
-
-// Reads any image OpenImageIO reads. Integer files (8/16-bit PNG, JPEG, TIFF, ...)
-// are sRGB-decoded on their colour channels (12.92 / 2.4-power curve, the inverse
-// of docs/output.md step 4) unless their oiio:ColorSpace says "Linear"; float
-// files (EXR, HDR, float TIFF) are taken as linear. Alpha is never decoded.
-// Throws InputError naming the file when it cannot be read.
-LinearImage read_linear_image(const std::filesystem::path& file);
 
 struct CompareThresholds {
   double fail = 0.016;        // per-channel |A - B|, linear; above it a pixel fails (Blender's 0.016)

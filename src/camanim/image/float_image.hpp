@@ -8,7 +8,7 @@
 
 namespace camanim {
 
-// Row 0 at the top; values as stored (EXR/HDR are linear; 8-bit files are sRGB-decoded).
+// Row 0 at the top; linear RGB as read_linear_image() decodes it (negative values clamped to 0).
 struct FloatImage {
   int width = 0;
   int height = 0;

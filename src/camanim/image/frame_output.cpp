@@ -3,21 +3,20 @@
 #include "camanim/image/frame_output.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <memory>
 #include <system_error>
 #include <utility>
 
-#include <unistd.h>
-
 #include <OpenImageIO/imageio.h>
 
 #include "camanim/base/name_table.hpp"
 #include "camanim/base/errors.hpp"
+#include "camanim/base/files.hpp"
 #include "camanim/base/text.hpp"
 #include "camanim/image/canvas.hpp"
+#include "camanim/image/srgb.hpp"
 
 namespace camanim {
 namespace fs = std::filesystem;
@@ -41,14 +40,6 @@ std::string_view format_name(FrameFormat format) {
     case FrameFormat::exr: return "exr";
   }
   return "?";
-}
-
-// First line of a library message, or `fallback` when there is none.
-std::string first_line(const std::string& text, const char* fallback) {
-  const std::size_t begin = text.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos) return fallback;
-  const std::size_t end = text.find_first_of("\r\n", begin);
-  return text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
 }
 
 [[noreturn]] void output_failed(const fs::path& file, const std::string& problem) {
@@ -136,54 +127,6 @@ void add_metadata(OIIO::ImageSpec& spec, FrameFormat format,
   }
 }
 
-// ------------------------------------------------------------ temporaries
-
-// Files written under temporary names; the destructor deletes every temporary
-// not yet renamed, so any exception leaves no partial file behind.
-class PendingFiles {
- public:
-  PendingFiles() = default;
-  PendingFiles(const PendingFiles&) = delete;
-  PendingFiles& operator=(const PendingFiles&) = delete;
-  ~PendingFiles() {
-    for (const Entry& entry : entries_) {
-      std::error_code ignored;
-      if (!entry.renamed) fs::remove(entry.temporary, ignored);
-    }
-  }
-
-  // A fresh temporary next to `target`, with the target's extension last
-  // because OIIO picks the writer by extension: .frame_0001.tmp-<pid>-<n>.png
-  fs::path add(const fs::path& target) {
-    static std::atomic<unsigned> counter{0};
-    // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "." + string.
-    std::string name = ".";
-    name += target.stem().string();
-    name += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-    name += target.extension().string();
-    entries_.push_back({target, target.parent_path() / name, false});
-    return entries_.back().temporary;
-  }
-
-  // Renames every temporary over its target, in the order they were added.
-  void commit() {
-    for (Entry& entry : entries_) {
-      std::error_code error;
-      fs::rename(entry.temporary, entry.target, error);
-      if (error) output_failed(entry.target, "cannot replace the file: " + error.message());
-      entry.renamed = true;
-    }
-  }
-
- private:
-  struct Entry {
-    fs::path target;
-    fs::path temporary;
-    bool renamed;
-  };
-  std::vector<Entry> entries_;
-};
-
 // Writes one image with OIIO; `data` holds spec.nchannels values of
 // `data_type` per pixel, interleaved. Messages name `target`, not the temporary.
 void write_image_file(const fs::path& temporary, const fs::path& target, const OIIO::ImageSpec& spec,
@@ -227,12 +170,6 @@ void check_size(const std::vector<float>& values, std::size_t pixels, std::size_
     throw InternalError(std::string("write_frame: ") + name + " has " + std::to_string(values.size()) +
                         " values, expected " + std::to_string(pixels * per_pixel));
   }
-}
-
-// sRGB EOTF, the inverse of srgb_oetf(): overlay colours to linear for EXR.
-float srgb_eotf(float encoded) {
-  const float v = std::clamp(encoded, 0.0f, 1.0f);
-  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
 template <typename Out>
@@ -308,18 +245,6 @@ void write_exr(const fs::path& temporary, const fs::path& target, int width, int
   write_image_file(temporary, target, spec, OIIO::TypeDesc::FLOAT, interleaved.data());
 }
 
-void create_parent_directory(const fs::path& file) {
-  const fs::path directory = file.parent_path();
-  if (directory.empty()) return;
-  std::error_code error;
-  fs::create_directories(directory, error);
-  if (error || !fs::is_directory(directory)) {
-    throw OutputError(located_message(directory.string(), "",
-                                      "cannot create the directory: " +
-                                          (error ? error.message() : std::string("not a directory"))));
-  }
-}
-
 }  // namespace
 
 // ------------------------------------------------------------ public
@@ -391,9 +316,13 @@ float tone_map_value(float exposed, ToneMap tone_map) {
   return 0.0f;
 }
 
-float srgb_oetf(float display_linear) {
-  const float y = std::clamp(display_linear, 0.0f, 1.0f);
-  return y <= 0.0031308f ? 12.92f * y : 1.055f * std::pow(y, 1.0f / 2.4f) - 0.055f;
+std::string describe_output_settings(const OutputSettings& settings) {
+  return KeyValueText()
+      .add("tone_map", to_string(settings.tone_map))
+      .add("exposure", format_double(settings.exposure_ev))
+      .add("bits", std::to_string(settings.bits))
+      .add("alpha", settings.write_alpha ? "on" : "off")
+      .str();
 }
 
 float display_encode(float linear, ToneMap tone_map, double exposure_ev) {
@@ -432,8 +361,8 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
   const int bits = settings.bits != 0 ? settings.bits : (format == FrameFormat::exr ? 16 : 8);
   const auto entries = metadata_entries(metadata, transform_summary(format, settings, bits));
 
-  create_parent_directory(file);
-  PendingFiles pending;
+  create_parent_folders(file);
+  AtomicFiles pending;
 
   const std::vector<ExrLayer> aovs = [&] {
     std::vector<ExrLayer> layers;

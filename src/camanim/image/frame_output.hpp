@@ -22,23 +22,11 @@
 #include <string_view>
 #include <vector>
 
+#include "camanim/image/frame_buffer.hpp"
+
 namespace camanim {
 
 struct Canvas;  // image/canvas.hpp
-
-// One rendered frame, row 0 at the top, pixels left to right.
-// rgba is associated ("premultiplied") alpha: a pixel half covered by a surface
-// of colour c over nothing holds (c/2, 0.5), as a box-filtered renderer with a
-// black transparent background produces. EXR stores it as is (EXR's
-// convention); PNG and TIFF store unassociated colour (rgb / alpha), as PNG
-// requires; JPEG and outputs without alpha show the frame over black.
-struct FrameBuffer {
-  int width = 0, height = 0;
-  std::vector<float> rgba;    // 4 floats per pixel: linear RGB + alpha (coverage)
-  std::vector<float> depth;   // optional AOV, 1 float/pixel: camera-ray distance in metres, +inf for misses
-  std::vector<float> normal;  // optional AOV, 3 floats/pixel: world-space shading normal
-  std::vector<float> albedo;  // optional AOV, 3 floats/pixel: linear base colour
-};
 
 enum class ToneMap { none, aces, reinhard };
 
@@ -94,8 +82,10 @@ std::filesystem::path aov_path(const std::filesystem::path& frame_file, std::str
 // The display transform of one colour channel, steps 1-3 of the header comment
 // for an unassociated linear value; the result is in [0, 1]. NaN gives 0.
 float display_encode(float linear, ToneMap tone_map, double exposure_ev);
-float tone_map_value(float exposed, ToneMap tone_map);  // step 2 only
-float srgb_oetf(float display_linear);                  // step 3 only
+float tone_map_value(float exposed, ToneMap tone_map);  // step 2 only; step 3 is srgb_oetf() (srgb.hpp)
+
+// The display transform as one line of "key=value" text (fingerprints, headers).
+std::string describe_output_settings(const OutputSettings& settings);
 
 struct WriteReport {
   std::size_t nonfinite_values = 0;      // NaN/inf values in rgba, written as 0

@@ -1,12 +1,12 @@
 #include "camanim/path/path_file.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "camanim/base/errors.hpp"
+#include "camanim/base/files.hpp"
+#include "camanim/base/json_fields.hpp"
 #include "camanim/base/text.hpp"
 #include "camanim/camera/look_at.hpp"
 
@@ -14,96 +14,9 @@ namespace camanim {
 
 namespace {
 
-using Json = nlohmann::json;
-
 // Up vectors closer than this to the line of sight leave the roll undefined.
 constexpr double kParallelUpDegrees = 1e-3;
 constexpr double kUnitTolerance = 1e-6;
-
-const char* type_name(const Json& value) {
-  switch (value.type()) {
-    case Json::value_t::null: return "null";
-    case Json::value_t::boolean: return "a boolean";
-    case Json::value_t::string: return "a string";
-    case Json::value_t::array: return "an array";
-    case Json::value_t::object: return "an object";
-    case Json::value_t::discarded: return "nothing";
-    default: return "a number";
-  }
-}
-
-// Reads the fields of one JSON object, remembering which were used so that
-// unknown ones (typos) are reported with a suggestion.
-class ObjectReader {
- public:
-  ObjectReader(const Json& object, std::string item, const std::string& source,
-               std::vector<std::string_view> known)
-      : object_(object), item_(std::move(item)), source_(source), known_(std::move(known)) {
-    if (!object_.is_object()) fail("", std::string("expected an object, got ") + type_name(object_));
-    for (const auto& [name, value] : object_.items()) {
-      (void)value;
-      if (std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
-      std::string problem = "unknown field '" + name + "'";
-      const std::string suggestion = closest_match(name, known_);
-      if (!suggestion.empty()) problem += " (did you mean '" + suggestion + "'?)";
-      fail("", problem);
-    }
-  }
-
-  bool has(std::string_view field) const { return object_.contains(field); }
-  const Json& at(std::string_view field) const { return object_.at(field); }
-
-  [[noreturn]] void fail(std::string_view field, const std::string& problem) const {
-    std::string item = item_;
-    if (!field.empty()) item += item.empty() ? std::string(field) : "." + std::string(field);
-    throw InputError(located_message(source_, item, problem));
-  }
-
-  double number(std::string_view field) const {
-    const Json& value = at(field);
-    if (!value.is_number()) fail(field, std::string("expected a number, got ") + type_name(value));
-    const double number = value.get<double>();
-    if (!std::isfinite(number)) fail(field, "must be a finite number");
-    return number;
-  }
-
-  double number_or(std::string_view field, double fallback) const {
-    return has(field) ? number(field) : fallback;
-  }
-
-  std::string string(std::string_view field) const {
-    const Json& value = at(field);
-    if (!value.is_string()) fail(field, std::string("expected a string, got ") + type_name(value));
-    return value.get<std::string>();
-  }
-
-  template <std::size_t N>
-  std::array<double, N> numbers(std::string_view field) const {
-    const Json& value = at(field);
-    const std::string expected = "expected an array of " + std::to_string(N) + " numbers";
-    if (!value.is_array()) fail(field, expected + ", got " + type_name(value));
-    if (value.size() != N) fail(field, expected + ", got " + std::to_string(value.size()) + " elements");
-    std::array<double, N> out{};
-    for (std::size_t i = 0; i < N; ++i) {
-      if (!value[i].is_number())
-        fail(field, expected + ", element " + std::to_string(i) + " is " + type_name(value[i]));
-      out[i] = value[i].get<double>();
-      if (!std::isfinite(out[i])) fail(field, "element " + std::to_string(i) + " is not a finite number");
-    }
-    return out;
-  }
-
-  glm::dvec3 vec3(std::string_view field) const {
-    const auto v = numbers<3>(field);
-    return {v[0], v[1], v[2]};
-  }
-
- private:
-  const Json& object_;
-  std::string item_;
-  const std::string& source_;
-  std::vector<std::string_view> known_;
-};
 
 std::string names_of(const auto& table) {
   std::string names;
@@ -112,7 +25,7 @@ std::string names_of(const auto& table) {
 }
 
 template <class Table, class Parse>
-auto parse_choice(const ObjectReader& reader, std::string_view field, const Table& table, Parse parse) {
+auto parse_choice(const JsonObject& reader, std::string_view field, const Table& table, Parse parse) {
   const std::string name = reader.string(field);
   const auto value = parse(name);
   if (!value) reader.fail(field, "unknown value '" + name + "' (expected one of: " + names_of(table) + ")");
@@ -133,7 +46,7 @@ TimingOptions parse_timing(const Json& top, const std::string& source) {
     timing.mode = mode_from_string(value.get<std::string>(), "timing");
     return timing;
   }
-  const ObjectReader reader(value, "timing", source, {"mode", "ease_in", "ease_out"});
+  const JsonObject reader(value, source, "timing", {"mode", "ease_in", "ease_out"});
   if (!reader.has("mode")) reader.fail("mode", "missing (keys or constant-speed)");
   timing.mode = mode_from_string(reader.string("mode"), "timing.mode");
   timing.ease_in = reader.number_or("ease_in", 0.0);
@@ -143,7 +56,7 @@ TimingOptions parse_timing(const Json& top, const std::string& source) {
   return timing;
 }
 
-Quat parse_rotation(const ObjectReader& reader, std::vector<std::string>& warnings,
+Quat parse_rotation(const JsonObject& reader, std::vector<std::string>& warnings,
                     const std::string& source, const std::string& item) {
   const auto xyzw = reader.numbers<4>("rotation");
   const Quat q = quat_from_xyzw(xyzw[0], xyzw[1], xyzw[2], xyzw[3]);
@@ -158,8 +71,8 @@ Quat parse_rotation(const ObjectReader& reader, std::vector<std::string>& warnin
 PathKeyframe parse_keyframe(const Json& value, std::size_t index, const CameraPath& path,
                             std::vector<std::string>& warnings) {
   const std::string item = "keyframes[" + std::to_string(index) + "]";
-  const ObjectReader reader(value, item, path.source,
-                            {"time", "position", "rotation", "look_at", "up", "roll", "vfov", "name"});
+  const JsonObject reader(value, path.source, item,
+                          {"time", "position", "rotation", "look_at", "up", "roll", "vfov", "name"});
   PathKeyframe keyframe;
   if (!reader.has("time")) reader.fail("time", "missing");
   if (!reader.has("position")) reader.fail("position", "missing");
@@ -222,25 +135,12 @@ void check_shot(const CameraPath& path) {
 }  // namespace
 
 CameraPath parse_path_text(std::string_view json_text, const std::string& source) {
-  Json top;
-  try {
-    top = Json::parse(json_text);
-  } catch (const Json::parse_error& e) {
-    std::string what = e.what();
-    if (const auto end = what.find("] "); what.rfind("[json.exception", 0) == 0 && end != std::string::npos)
-      what = what.substr(end + 2);
-    throw InputError(located_message(source, "", "invalid JSON: " + what));
-  } catch (const Json::out_of_range& e) {
-    // nlohmann reports numbers beyond double range here, without a position.
-    std::string what = e.what();
-    if (const auto end = what.find("] "); end != std::string::npos) what = what.substr(end + 2);
-    throw InputError(located_message(source, "", "invalid JSON: " + what + " (numbers must be finite)"));
-  }
+  const Json top = parse_json_text(json_text, source);
 
   CameraPath path;
   path.source = source;
-  const ObjectReader reader(top, "", source,
-                            {"$schema", "description", "fps", "resolution", "ends", "timing", "vfov", "period",
+  const JsonObject reader(top, source, "",
+                          {"$schema", "description", "fps", "resolution", "ends", "timing", "vfov", "period",
                              "rotation_tangents", "aperture_radius", "focus_distance", "keyframes"});
   path.fps = reader.number_or("fps", path.fps);
   if (!(path.fps > 0.0 && path.fps <= 1000.0)) reader.fail("fps", "must be in (0, 1000], got " + format_double(path.fps));
@@ -253,8 +153,13 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
     path.height = static_cast<int>(size[1]);
   }
   if (reader.has("ends")) path.track.ends = parse_choice(reader, "ends", kEndConditions, parse_end_condition);
-  if (reader.has("rotation_tangents"))
+  if (reader.has("rotation_tangents")) {
     path.track.rotation_tangents = parse_choice(reader, "rotation_tangents", kRotationTangents, parse_rotation_tangents);
+    if (const std::string name = reader.string("rotation_tangents"); parse_deprecated_rotation_tangents(name))
+      path.warnings.push_back(located_message(source, "rotation_tangents", "'" + name + "' was renamed to '" +
+                                                                               std::string(to_string(path.track.rotation_tangents)) +
+                                                                               "'; the old name still works"));
+  }
   if (reader.has("timing")) path.timing = parse_timing(top, source);
   path.default_vfov = reader.number_or("vfov", path.default_vfov);
   if (!(path.default_vfov > 0.0 && path.default_vfov < 180.0))
@@ -267,7 +172,7 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
 
   if (!reader.has("keyframes")) reader.fail("keyframes", "missing");
   const Json& keys = reader.at("keyframes");
-  if (!keys.is_array()) reader.fail("keyframes", std::string("expected an array, got ") + type_name(keys));
+  if (!keys.is_array()) reader.fail("keyframes", std::string("expected an array, got ") + json_type_name(keys));
   for (std::size_t i = 0; i < keys.size(); ++i)
     path.keyframes.push_back(parse_keyframe(keys[i], i, path, path.warnings));
   const int needed = min_key_count(path.track.ends);
@@ -292,12 +197,7 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
 }
 
 CameraPath load_path_file(const std::filesystem::path& file) {
-  std::ifstream stream(file, std::ios::binary);
-  if (!stream) throw InputError(located_message(file.string(), "", "cannot open path file"));
-  std::ostringstream text;
-  text << stream.rdbuf();
-  if (stream.bad()) throw InputError(located_message(file.string(), "", "cannot read path file"));
-  return parse_path_text(text.str(), file.string());
+  return parse_path_text(read_input_file(file, "path file"), file.string());
 }
 
 std::vector<CameraKey> track_keys(const CameraPath& path) {

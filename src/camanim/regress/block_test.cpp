@@ -6,19 +6,11 @@
 #include <nlohmann/json.hpp>
 
 #include "camanim/base/errors.hpp"
-#include "camanim/regress/text_file.hpp"
+#include "camanim/base/files.hpp"
 
 namespace camanim {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
-
-std::uint64_t batch_seed(std::uint64_t seed, int batch) {
-  // SplitMix64 (Steele, Lea, Flood 2014) of the seed offset by the batch.
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(batch) + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
 
 BlockStats block_stats(const std::vector<FrameBuffer>& batches, int block, std::uint64_t seed) {
   if (batches.size() < 2 || block < 1) throw InternalError("block_stats: needs two batches and a positive block size");
@@ -57,17 +49,6 @@ BlockStats block_stats(const std::vector<FrameBuffer>& batches, int block, std::
       s.variance[cell * 3 + c] /= count[cell] * count[cell];
     }
   return s;
-}
-
-FrameBuffer mean_of_batches(const std::vector<FrameBuffer>& batches) {
-  FrameBuffer out;
-  out.width = batches.front().width;
-  out.height = batches.front().height;
-  out.rgba.assign(batches.front().rgba.size(), 0.0f);
-  for (const FrameBuffer& b : batches)
-    for (std::size_t i = 0; i < out.rgba.size(); ++i) out.rgba[i] += b.rgba[i];
-  for (float& v : out.rgba) v /= static_cast<float>(batches.size());
-  return out;
 }
 
 double normal_quantile(double p) {
@@ -109,11 +90,11 @@ BlockTestResult block_test(const BlockStats& reference, const BlockStats& fresh,
 void write_block_stats(const fs::path& file, const BlockStats& s) {
   Json j = {{"width", s.width},   {"height", s.height},   {"block", s.block},     {"blocks_x", s.blocks_x},
             {"blocks_y", s.blocks_y}, {"batches", s.batches}, {"seed", s.seed}, {"mean", s.mean}, {"variance", s.variance}};
-  write_text_file(file, j.dump() + "\n");
+  write_file_atomically(file, j.dump() + "\n");
 }
 
 BlockStats read_block_stats(const fs::path& file) {
-  const std::string text = read_text_file(file);
+  const std::string text = read_input_file(file, "block statistics");
   try {
     const Json j = Json::parse(text);
     BlockStats s;

@@ -17,7 +17,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "camanim/image/frame_output.hpp"
+#include "camanim/image/frame_buffer.hpp"
 
 namespace camanim {
 
@@ -33,9 +33,6 @@ struct BlockStats {
 
 // Statistics of K >= 2 batch renders of one frame (same size; rgba buffers).
 BlockStats block_stats(const std::vector<FrameBuffer>& batches, int block, std::uint64_t seed);
-
-// The mean of the batches (colour and alpha), with no AOVs: the frame's best estimate.
-FrameBuffer mean_of_batches(const std::vector<FrameBuffer>& batches);
 
 struct BlockTestResult {
   int tests = 0;               // blocks x channels
@@ -57,9 +54,5 @@ double normal_quantile(double p);
 // read throws InputError naming the file.
 void write_block_stats(const std::filesystem::path& file, const BlockStats& stats);
 BlockStats read_block_stats(const std::filesystem::path& file);
-
-// Seed of batch k of a frame rendered with `seed` (a SplitMix64 mix, so batches
-// of neighbouring seeds never share streams).
-std::uint64_t batch_seed(std::uint64_t seed, int batch);
 
 }  // namespace camanim

@@ -9,15 +9,14 @@
 #include <vector>
 
 #include "camanim/image/compare.hpp"
-#include "camanim/image/frame_output.hpp"
-#include "camanim/render/render_settings.hpp"
+#include "camanim/pipeline/shot_spec.hpp"
 
 namespace camanim {
 
 // Statistical comparison for noisy frames (docs/regress.md, "Statistical mode").
+// The number of batches is the shot's (ShotSpec::batches, "statistical.batches" in the file).
 struct StatisticalSettings {
   int block = 16;                        // block edge, pixels
-  int batches = 4;                       // independent renders of spp / batches samples each
   double alpha = 1e-3;                   // false-positive rate per frame (Bonferroni over blocks and channels)
   double sigma_floor = 1e-3;             // added to each block's standard error, linear units
   std::optional<std::uint64_t> reference_seed;  // seed of references written by --update (default: the case's)
@@ -32,22 +31,17 @@ struct PoseGolden {
 };
 
 struct RegressCase {
-  std::string name;                     // unique; [A-Za-z0-9_.-]
-  std::filesystem::path scene;          // empty: a pose-only case
-  std::filesystem::path path;
-  std::string frames;                   // Blender-style list, as --frames
-  std::optional<int> width, height;     // default: the path's resolution
-  RenderSettings settings;              // integrator, spp, seed, bounces, environment
-  OutputSettings output;                // tone map and exposure of the 8-bit frames
-  int scene_index = -1;
-  int threads = 0;                      // 0 = all cores; never changes the pixels
+  std::string name;  // unique; [A-Za-z0-9_.-]
+  // Scene (empty: a pose-only case), path, frames, resolution and settings, with
+  // the same defaults as `camanim render`; frames are written as 8-bit PNG.
+  ShotSpec shot;
   CompareThresholds thresholds;
   float diff_scale = 16.0f;             // amplification of diff images
   std::filesystem::path reference;      // folder of reference frames frame_####.png
   std::optional<StatisticalSettings> statistical;
   std::optional<PoseGolden> poses;
 
-  bool renders() const { return !scene.empty(); }
+  bool renders() const { return !shot.scene_file.empty(); }
 };
 
 struct Manifest {
@@ -62,6 +56,9 @@ struct Manifest {
 // merged field by field). Throws InputError "file: cases[i].field: problem" for
 // malformed JSON, unknown fields (with a suggestion), bad values and duplicate names.
 Manifest load_manifest(const std::filesystem::path& file);
+
+// "frame_0007": the name of a frame's reference and report files, without extension.
+std::string reference_frame_stem(int frame);
 
 // The reference file of a frame: <reference>/frame_0007.png.
 std::filesystem::path reference_frame_path(const RegressCase& regress_case, int frame);

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "camanim/base/errors.hpp"
-#include "camanim/regress/text_file.hpp"
+#include "camanim/base/files.hpp"
 #include "camanim/sequence/sample_export.hpp"
 
 namespace camanim {
@@ -32,7 +32,7 @@ std::string pose_golden_text(const Shot& shot) {
 
 PoseCheckResult check_poses(const Shot& shot, const PoseGolden& golden) {
   const std::string file = golden.file.string();
-  std::istringstream lines(read_text_file(golden.file));
+  std::istringstream lines(read_input_file(golden.file, "pose golden"));
   PoseCheckResult r;
   r.frames = shot.frame_count();
   double worst = -1.0;

@@ -7,7 +7,7 @@
 
 #include "camanim/base/errors.hpp"
 #include "camanim/regress/regress.hpp"
-#include "camanim/regress/text_file.hpp"
+#include "camanim/base/files.hpp"
 
 namespace camanim {
 
@@ -206,8 +206,8 @@ std::string html_report(const RegressRun& run, const Manifest& manifest) {
 }  // namespace
 
 void write_regress_outputs(const RegressRun& run, const Manifest& manifest, const RegressOptions& options) {
-  if (!options.report_dir.empty()) write_text_file(options.report_dir / "index.html", html_report(run, manifest));
-  if (!options.junit_file.empty()) write_text_file(options.junit_file, regress_junit_xml(run, manifest));
+  if (!options.report_dir.empty()) write_file_atomically(options.report_dir / "index.html", html_report(run, manifest));
+  if (!options.junit_file.empty()) write_file_atomically(options.junit_file, regress_junit_xml(run, manifest));
 }
 
 }  // namespace camanim

@@ -14,7 +14,7 @@ std::uint64_t LightSet::key(const HitTarget& target, std::uint32_t triangle) {
          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(target.primitive)) << 32) ^ triangle;
 }
 
-LightSet::LightSet(const SceneGeometry& geometry, const RenderSettings& settings) : geometry_(&geometry) {
+LightSet::LightSet(const SceneGeometry& geometry, const LightingSettings& lighting) : geometry_(&geometry) {
   const Scene& scene = geometry.scene();
   punctual_ = scene.lights;
   std::vector<float> power;
@@ -61,13 +61,13 @@ LightSet::LightSet(const SceneGeometry& geometry, const RenderSettings& settings
   if (!emissive_cdf_.empty()) emissive_cdf_.back() = 1.0f;
 
   const bool has_own_lights = !punctual_.empty() || !emissive_.empty();
-  if (!has_own_lights && settings.default_sun) {
+  if (!has_own_lights && lighting.default_sun) {
     PunctualLight sun;
     sun.name = "camanim default sun";
     sun.type = LightType::directional;
     sun.color = glm::vec3(1.0f, 0.96f, 0.9f);
-    sun.intensity = settings.sun_illuminance;
-    sun.direction = glm::normalize(glm::dvec3(settings.sun_direction));
+    sun.intensity = lighting.sun_illuminance;
+    sun.direction = glm::normalize(glm::dvec3(lighting.sun_direction));
     punctual_.push_back(sun);
   }
 }

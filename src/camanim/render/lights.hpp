@@ -34,7 +34,7 @@ struct EmissiveTriangle {
 
 class LightSet {
  public:
-  LightSet(const SceneGeometry& geometry, const RenderSettings& settings);
+  LightSet(const SceneGeometry& geometry, const LightingSettings& lighting);
 
   const SceneGeometry& geometry() const { return *geometry_; }
   const std::vector<PunctualLight>& punctual() const { return punctual_; }

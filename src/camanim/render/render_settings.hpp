@@ -1,5 +1,6 @@
-// What to render and how: integrator, samples, lighting. Filled by the CLI,
-// read by the renderer; names tables feed both the parser and --help.
+// What to render and how: integrator, samples, lighting. Filled by the CLI and
+// the regression manifests from the same defaults, read by the renderer; the
+// name tables feed the parsers, --help and the fingerprints.
 #pragma once
 
 #include <array>
@@ -35,6 +36,20 @@ int default_spp(Integrator integrator);
 
 enum class EnvironmentKind { sky, constant, map };
 
+struct EnvironmentKindInfo {
+  EnvironmentKind value;
+  std::string_view name;  // "map" is never typed: any other --environment value is a file
+  std::string_view help;
+};
+
+inline constexpr std::array<EnvironmentKindInfo, 3> kEnvironmentKinds{{
+    {EnvironmentKind::sky, "sky", "the built-in analytic sky (the default)"},
+    {EnvironmentKind::constant, "constant", "one colour from every direction (--environment-color)"},
+    {EnvironmentKind::map, "map", "an equirectangular HDR/EXR image"},
+}};
+
+std::string_view to_string(EnvironmentKind kind);
+
 // The light arriving from infinitely far away. Radiance is linear RGB.
 struct EnvironmentSettings {
   EnvironmentKind kind = EnvironmentKind::sky;
@@ -44,10 +59,20 @@ struct EnvironmentSettings {
   float rotation_degrees = 0.0f;  // about +Y
 };
 
+// `sky`, `constant`, or any other text as a map file.
+EnvironmentSettings environment_from_text(std::string_view text, EnvironmentSettings settings = {});
+
+// Everything that shapes the lights of a RenderScene, which is built once.
+struct LightingSettings {
+  EnvironmentSettings environment;
+  // Add a sun when the scene has no light of its own (punctual or emissive).
+  bool default_sun = true;
+  glm::vec3 sun_direction{-0.4f, -0.8f, -0.45f};  // the way sunlight travels
+  float sun_illuminance = 3.0f;
+};
+
 struct RenderSettings {
   Integrator integrator = Integrator::path;
-  int width = 1280;
-  int height = 720;
   int spp = 0;  // 0 = the integrator's default
   int max_bounces = 4;
   std::uint64_t seed = 0;
@@ -56,16 +81,20 @@ struct RenderSettings {
   // rare fireflies at a small, documented bias.
   float clamp_indirect = 10.0f;
   bool transparent_background = false;  // camera rays that miss contribute nothing (alpha output)
-  EnvironmentSettings environment;
-  // Add a sun when the scene has no light of its own (punctual or emissive).
-  bool default_sun = true;
-  glm::vec3 sun_direction{-0.4f, -0.8f, -0.45f};  // the way sunlight travels
-  float sun_illuminance = 3.0f;
+  LightingSettings lighting;
   bool aov_depth = false;
   bool aov_normal = false;
   bool aov_albedo = false;
 
   int samples_per_pixel() const { return spp > 0 ? spp : default_spp(integrator); }
 };
+
+// The lighting as one line of "key=value" text: equal text, equal lights.
+std::string describe_lighting(const LightingSettings& lighting);
+
+// The settings that change the pixels of `settings.integrator`, as one line of
+// "key=value" text (part of every frame's fingerprint and header): options an
+// integrator never reads, such as --max-bounces for preview, are left out.
+std::string describe_render_settings(const RenderSettings& settings);
 
 }  // namespace camanim

@@ -20,12 +20,12 @@ using render::CameraRay;
 using render::FilterSampler;
 using render::SampleStream;
 
-RenderScene::RenderScene(const Scene& scene, const RenderSettings& settings, FloatImage environment_map)
+RenderScene::RenderScene(const Scene& scene, const LightingSettings& lighting, FloatImage environment_map)
     : scene_(&scene),
       geometry_(scene),
       tracer_(geometry_),
-      lights_(geometry_, settings),
-      environment_(settings.environment, std::move(environment_map)) {
+      lights_(geometry_, lighting),
+      environment_(lighting.environment, std::move(environment_map)) {
   render::prepare_bsdf_tables();
   if (!scene.world_bounds.empty()) diagonal_ = static_cast<float>(glm::length(scene.world_bounds.upper - scene.world_bounds.lower));
   if (!(diagonal_ > 0.0f)) diagonal_ = 1.0f;

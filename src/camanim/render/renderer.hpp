@@ -20,7 +20,7 @@ namespace camanim {
 class RenderScene {
  public:
   // Throws InternalError when the BVH cannot be built.
-  RenderScene(const Scene& scene, const RenderSettings& settings, FloatImage environment_map = {});
+  RenderScene(const Scene& scene, const LightingSettings& lighting, FloatImage environment_map = {});
   RenderScene(const RenderScene&) = delete;
   RenderScene& operator=(const RenderScene&) = delete;
 
@@ -46,8 +46,7 @@ struct FrameStats {
   std::uint64_t nonfinite_samples = 0;  // NaN or infinite samples, zeroed
 };
 
-// Renders one frame; `frame` feeds the random streams. The camera's width and
-// height must match settings.width and settings.height.
+// Renders one frame at the camera's resolution; `frame` feeds the random streams.
 FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
                          int frame, FrameStats* stats = nullptr);
 

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 
+#include "camanim/image/srgb.hpp"
 #include "camanim/render/sampling.hpp"
 
 namespace camanim::render {
@@ -15,8 +16,7 @@ const std::array<float, 256>& srgb_table() {
   static const std::array<float, 256> table = [] {
     std::array<float, 256> values{};
     for (int i = 0; i < 256; ++i) {
-      const float c = static_cast<float>(i) / 255.0f;
-      values[static_cast<std::size_t>(i)] = c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+      values[static_cast<std::size_t>(i)] = srgb_eotf(static_cast<float>(i) / 255.0f);
     }
     return values;
   }();

@@ -21,70 +21,70 @@ std::string_view trim(std::string_view text) {
   return text.substr(begin, end - begin + 1);
 }
 
-[[noreturn]] void frames_error(std::string_view item, const std::string& problem) {
-  throw InputError("--frames: '" + std::string(item) + "': " + problem);
-}
+// The items of one list; `source` ("--frames", or a manifest's "file: cases[2].frames") starts every message.
+struct FrameListParser {
+  std::string_view source;
+  int frame_count = 0;
 
-// A non-negative decimal integer, spaces around it allowed.
-int parse_number(std::string_view item, std::string_view text, const char* what) {
-  text = trim(text);
-  if (text.empty()) frames_error(item, std::string("missing ") + what);
-  if (text.front() == '-') {
-    frames_error(item, std::string("negative ") + what + " (frames are numbered from 0)");
+  [[noreturn]] void fail(std::string_view item, const std::string& problem) const {
+    throw InputError(std::string(source) + ": '" + std::string(item) + "': " + problem);
   }
-  if (text.front() == '+') text.remove_prefix(1);
-  int value = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec == std::errc::result_out_of_range) frames_error(item, std::string(what) + " too large");
-  if (ec != std::errc() || ptr != end || text.empty()) {
-    frames_error(item, std::string("bad ") + what + " '" + std::string(text) + "'");
-  }
-  return value;
-}
 
-void check_in_shot(int frame, int frame_count) {
-  if (frame < frame_count) return;
-  if (frame_count <= 0) {
-    throw InputError("--frames: frame " + std::to_string(frame) + " is beyond the shot, which has no frames");
-  }
-  throw InputError("--frames: frame " + std::to_string(frame) + " is beyond the shot's last frame " +
-                   std::to_string(frame_count - 1));
-}
-
-void add_item(std::string_view item, int frame_count, std::vector<int>& frames) {
-  std::string_view range = item;
-  std::optional<int> step;
-  if (const std::size_t colon = item.find(':'); colon != std::string_view::npos) {
-    range = item.substr(0, colon);
-    const std::string_view step_text = trim(item.substr(colon + 1));
+  // A non-negative decimal integer, spaces around it allowed.
+  int number(std::string_view item, std::string_view text, const char* what) const {
+    text = trim(text);
+    if (text.empty()) fail(item, std::string("missing ") + what);
+    if (text.front() == '-') fail(item, std::string("negative ") + what + " (frames are numbered from 0)");
+    if (text.front() == '+') text.remove_prefix(1);
     int value = 0;
-    const char* end = step_text.data() + step_text.size();
-    const auto [ptr, ec] = std::from_chars(step_text.data(), end, value);
-    if (step_text.empty() || ec != std::errc() || ptr != end || value <= 0) {
-      frames_error(item, "bad step '" + std::string(step_text) + "' (a positive integer)");
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (ec == std::errc::result_out_of_range) fail(item, std::string(what) + " too large");
+    if (ec != std::errc() || ptr != end || text.empty()) fail(item, std::string("bad ") + what + " '" + std::string(text) + "'");
+    return value;
+  }
+
+  void check_in_shot(int frame) const {
+    if (frame < frame_count) return;
+    if (frame_count <= 0)
+      throw InputError(std::string(source) + ": frame " + std::to_string(frame) + " is beyond the shot, which has no frames");
+    throw InputError(std::string(source) + ": frame " + std::to_string(frame) + " is beyond the shot's last frame " +
+                     std::to_string(frame_count - 1));
+  }
+
+  void add_item(std::string_view item, std::vector<int>& frames) const {
+    std::string_view range = item;
+    std::optional<int> step;
+    if (const std::size_t colon = item.find(':'); colon != std::string_view::npos) {
+      range = item.substr(0, colon);
+      const std::string_view step_text = trim(item.substr(colon + 1));
+      int value = 0;
+      const char* end = step_text.data() + step_text.size();
+      const auto [ptr, ec] = std::from_chars(step_text.data(), end, value);
+      if (step_text.empty() || ec != std::errc() || ptr != end || value <= 0)
+        fail(item, "bad step '" + std::string(step_text) + "' (a positive integer)");
+      step = value;
     }
-    step = value;
+    // A '-' after the first non-space character separates a range; a leading
+    // one is a minus sign, reported by number().
+    const std::string_view trimmed = trim(range);
+    const std::size_t dash = trimmed.find('-', 1);
+    if (dash == std::string_view::npos) {
+      if (step) fail(item, "a step needs a range (A-B:S)");
+      const int frame = number(item, trimmed, "frame");
+      check_in_shot(frame);
+      frames.push_back(frame);
+      return;
+    }
+    const int first = number(item, trimmed.substr(0, dash), "range start");
+    const int last = number(item, trimmed.substr(dash + 1), "range end");
+    if (last < first) fail(item, "range end before start");
+    check_in_shot(last);
+    const int stride = step.value_or(1);
+    // Widened so that first + stride cannot overflow near INT_MAX.
+    for (long long frame = first; frame <= last; frame += stride) frames.push_back(static_cast<int>(frame));
   }
-  // A '-' after the first non-space character separates a range; a leading
-  // one is a minus sign, reported by parse_number.
-  const std::string_view trimmed = trim(range);
-  const std::size_t dash = trimmed.find('-', 1);
-  if (dash == std::string_view::npos) {
-    if (step) frames_error(item, "a step needs a range (A-B:S)");
-    const int frame = parse_number(item, trimmed, "frame");
-    check_in_shot(frame, frame_count);
-    frames.push_back(frame);
-    return;
-  }
-  const int first = parse_number(item, trimmed.substr(0, dash), "range start");
-  const int last = parse_number(item, trimmed.substr(dash + 1), "range end");
-  if (last < first) frames_error(item, "range end before start");
-  check_in_shot(last, frame_count);
-  const int stride = step.value_or(1);
-  // Widened so that first + stride cannot overflow near INT_MAX.
-  for (long long frame = first; frame <= last; frame += stride) frames.push_back(static_cast<int>(frame));
-}
+};
 
 struct Placeholder {
   std::size_t begin = 0;   // index of the first placeholder character
@@ -148,7 +148,8 @@ void append_literal(std::string& out, std::string_view text) {
 
 }  // namespace
 
-std::vector<int> parse_frame_list(std::string_view text, int frame_count) {
+std::vector<int> parse_frame_list(std::string_view text, int frame_count, std::string_view source) {
+  const FrameListParser parser{source, frame_count};
   std::vector<int> frames;
   const std::string_view whole = trim(text);
   if (whole.empty() || whole == "all") {
@@ -160,8 +161,8 @@ std::vector<int> parse_frame_list(std::string_view text, int frame_count) {
     const std::size_t comma = whole.find(',', begin);
     const std::string_view item =
         trim(whole.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin));
-    if (item.empty()) throw InputError("--frames: '" + std::string(text) + "': empty item between commas");
-    add_item(item, frame_count, frames);
+    if (item.empty()) parser.fail(text, "empty item between commas");
+    parser.add_item(item, frames);
     if (comma == std::string_view::npos) break;
     begin = comma + 1;
   }

@@ -14,10 +14,10 @@ namespace camanim {
 // ... up to B). Spaces around numbers and separators are ignored. Empty text
 // (or only spaces) and "all" mean every frame. Returns the frames sorted
 // ascending without duplicates.
-// Throws InputError ("--frames: ...") for malformed items, negative numbers, a
-// range whose end is before its start, a step that is not a positive integer,
-// and frames beyond frame_count-1.
-std::vector<int> parse_frame_list(std::string_view text, int frame_count);
+// Throws InputError ("<source>: ...", source naming where the list came from)
+// for malformed items, negative numbers, a range whose end is before its
+// start, a step that is not a positive integer, and frames beyond frame_count-1.
+std::vector<int> parse_frame_list(std::string_view text, int frame_count, std::string_view source = "--frames");
 
 // The output file of `frame` for a pattern with exactly one placeholder: a run
 // of '#' (frame_####.png -> frame_0007.png: zero-padded to the run's length) or

@@ -1,5 +1,6 @@
 // `camanim preview` as a library call: overview images of a shot with its path
-// drawn over the scene, frame overlays and a contact sheet, written to a directory.
+// drawn over the scene, review frames with the path overlay and a contact
+// sheet, all rendered through one shot session with the preview integrator.
 #pragma once
 
 #include <filesystem>
@@ -13,30 +14,28 @@
 
 #include "camanim/overlay/overview.hpp"
 #include "camanim/overlay/path_plot.hpp"
+#include "camanim/pipeline/shot_spec.hpp"
 
 namespace camanim {
 
 struct PreviewJob {
-  std::filesystem::path scene_file;
-  std::filesystem::path path_file;
+  // Scene, path, scene index, leniency and threads; the integrator is always
+  // preview (settings.spp 0 = its default); shot.frames is ignored (see frames).
+  ShotSpec shot;
   std::filesystem::path output_dir;  // OUT: every file goes inside (names in docs/preview.md)
   std::vector<OverviewView> views{OverviewView::top, OverviewView::side, OverviewView::three_quarter};
   std::optional<int> scene_camera;  // --camera N: one view from the scene's glTF camera N instead
   std::optional<std::pair<glm::dvec3, glm::dvec3>> from_look_at;  // --from/--look-at: one view instead
   double vfov_degrees = 50.0;  // of the --from view
   int width = 1280, height = 720;  // overview images
-  int spp = 0;                     // 0 = the preview integrator's default
   ColourBy colour_by = ColourBy::speed;
   int frustum_every = 24;  // frames; 0 = frusta at keys only
-  std::string frames;      // frames to render with a frame overlay; empty = none
+  std::string frames;      // review frames with the path overlay, at the path's resolution; empty = none
   bool contact_sheet = true;
   int sheet_every = 0;     // 0 = about 24 thumbnails
   int sheet_columns = 6;
   int thumbnail_width = 320;
   bool overwrite = false;
-  int threads = 0;
-  int scene_index = -1;
-  bool lenient = false;
 };
 
 struct PreviewReport {

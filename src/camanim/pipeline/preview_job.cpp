@@ -1,4 +1,4 @@
-#include "camanim/overlay/preview_job.hpp"
+#include "camanim/pipeline/preview_job.hpp"
 
 #include <unistd.h>
 
@@ -10,8 +10,8 @@
 #include "camanim/overlay/contact_sheet.hpp"
 #include "camanim/overlay/path_overlay.hpp"
 #include "camanim/overlay/projection.hpp"
-#include "camanim/render/renderer.hpp"
-#include "camanim/scene/gltf_loader.hpp"
+#include "camanim/pipeline/image_sequence_sink.hpp"
+#include "camanim/pipeline/shot_session.hpp"
 #include "camanim/sequence/frame_list.hpp"
 
 namespace camanim {
@@ -79,10 +79,8 @@ std::vector<View> choose_views(const PreviewJob& job, const Scene& scene, const 
   return views;
 }
 
-FrameMetadata view_metadata(const FrameCamera& camera, int frame, double time, const std::string& settings) {
+FrameMetadata view_metadata(const FrameCamera& camera, const std::string& settings) {
   FrameMetadata metadata;
-  metadata.frame = frame;
-  metadata.time = time;
   metadata.position = {camera.origin.x, camera.origin.y, camera.origin.z};
   metadata.settings = settings;
   return metadata;
@@ -93,6 +91,20 @@ void warn(PreviewReport& report, std::ostream& log, const std::string& message) 
   report.warnings.push_back(message);
 }
 
+// The spec every render of a preview shares: the preview integrator, the job's
+// samples and threads; review frames (if any) as the job lists them.
+ShotSpec preview_spec(const PreviewJob& job) {
+  ShotSpec spec = job.shot;
+  spec.settings.integrator = Integrator::preview;
+  spec.frames = job.frames;
+  spec.width.reset();
+  spec.height.reset();
+  return spec;
+}
+
+// Where review frames go inside OUT.
+fs::path review_frame_pattern(const PreviewJob& job) { return job.output_dir / "frame_####.png"; }
+
 }  // namespace
 
 std::vector<fs::path> preview_outputs(const PreviewJob& job, const std::vector<int>& frames) {
@@ -102,7 +114,7 @@ std::vector<fs::path> preview_outputs(const PreviewJob& job, const std::vector<i
   } else {
     for (const OverviewView view : job.views) files.push_back(job.output_dir / ("overview_" + std::string(to_string(view)) + ".png"));
   }
-  for (const int frame : frames) files.push_back(frame_output_path((job.output_dir / "frame_####.png").string(), frame));
+  for (const int frame : frames) files.push_back(frame_output_path(review_frame_pattern(job).string(), frame));
   if (job.contact_sheet) files.push_back(job.output_dir / "contact_sheet.png");
   return files;
 }
@@ -112,21 +124,24 @@ PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log) {
   PreviewReport report;
 
   // Load and validate everything before rendering anything.
-  const CameraPath path = load_path_file(job.path_file);
-  for (const std::string& warning : path.warnings) warn(report, log, warning);
-  const Shot shot(path);
-  const std::vector<int> frames = job.frames.empty() ? std::vector<int>{} : parse_frame_list(job.frames, shot.frame_count());
+  ShotPlan plan(preview_spec(job));
+  for (const std::string& warning : plan.path().warnings) warn(report, log, warning);
+  const std::vector<int> frames = job.frames.empty() ? std::vector<int>{} : plan.frames();
   check_size(job.width, job.height, "--resolution");
   if (job.thumbnail_width < 16 || job.thumbnail_width > 4096)
     throw InputError(located_message("", "--thumbnail-width", "must be in [16, 4096]"));
   if (!job.overwrite)
     for (const fs::path& file : preview_outputs(job, frames))
       if (fs::exists(file)) throw InputError(located_message(file.string(), "", "exists; pass --overwrite to replace it"));
-  GltfLoadOptions load_options;
-  load_options.scene_index = job.scene_index;
-  load_options.lenient = job.lenient;
-  const Scene scene = load_gltf(job.scene_file, load_options);
-  for (const std::string& warning : scene.warnings) warn(report, log, warning);
+  // Review frames are `render --overlay path` frames: the same sink draws and writes them.
+  ImageSequenceSink review_frames(
+      {.pattern = review_frame_pattern(job).string(), .overwrite = true, .overlay_path = true});
+
+  SceneLibrary library;
+  const ShotSession session(std::move(plan), library, log);
+  const CameraPath& path = session.plan().path();
+  const Shot& shot = session.plan().shot();
+  const Scene& scene = *session.scene().scene;
   const PathPlot plot = plot_path(path, shot);
   if (plot.degenerate)
     warn(report, log, located_message(path.source, "", "the camera never moves (the path has zero length): it is drawn as one point"));
@@ -134,17 +149,8 @@ PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log) {
   const std::vector<View> views = choose_views(job, scene, framed);
   prepare_output_directory(job.output_dir);
 
-  // Build the acceleration structure once.
-  const ThreadLimit thread_limit(job.threads);
-  RenderSettings settings;
-  settings.integrator = Integrator::preview;
-  settings.spp = job.spp;
-  settings.width = job.width;
-  settings.height = job.height;
-  const RenderScene render_scene(scene, settings);
-  OutputSettings output;
-  output.write_alpha = false;
-  const std::string settings_text = "camanim preview integrator=preview spp=" + std::to_string(settings.samples_per_pixel());
+  const OutputSettings& output = session.plan().spec().output;
+  const std::string settings_text = "camanim preview " + session.settings_text();
   auto write = [&](const fs::path& file, const FrameBuffer& image, const Canvas& overlay, const FrameMetadata& metadata) {
     write_frame(file, image, output, metadata, &overlay);
     report.files.push_back(file);
@@ -159,31 +165,26 @@ PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log) {
   overlay_options.frustum_every = job.frustum_every;
   overlay_options.frustum_depth = 0.03 * glm::length(extent.upper - extent.lower);
   const std::vector<std::string> shot_caption =
-      describe_shot(job.scene_file.filename().string(), job.path_file.filename().string(), shot, plot);
+      describe_shot(job.shot.scene_file.filename().string(), job.shot.path_file.filename().string(), shot, plot);
   for (const View& view : views) {
-    const FrameBuffer image = render_frame(render_scene, view.camera, settings, 0);
+    const FrameBuffer image = session.render_view(view.camera, 0);
     std::size_t inside = 0;
     for (const PlotSample& sample : plot.samples) inside += in_view(view.camera, sample.position) ? 1 : 0;
     if (inside == 0) warn(report, log, "overview_" + view.name + ": the path is entirely outside the view");
     overlay_options.caption = shot_caption;
     overlay_options.caption.front() += "  |  " + view.name + " view";
     const Canvas overlay = draw_overview_overlay(view.camera, path, shot, plot,
-                                                 path_visibility(render_scene.tracer(), view.camera, plot), overlay_options);
+                                                 path_visibility(session.render_scene().tracer(), view.camera, plot), overlay_options);
     write(job.output_dir / ("overview_" + view.name + ".png"), image, overlay,
-          view_metadata(view.camera, 0, 0.0, settings_text + " view=" + view.name));
+          view_metadata(view.camera, settings_text + " view=" + view.name));
   }
 
-  // Frame overlays, at the path's resolution, from each frame's own camera.
-  RenderSettings frame_settings = settings;
-  frame_settings.width = path.width;
-  frame_settings.height = path.height;
+  // Review frames at the path's resolution, each from its own camera, lens included.
+  FrameSink* const sinks[] = {&review_frames};
+  render_sequence(session, frames, sinks, nullptr, log);
   for (const int frame : frames) {
-    const PathSample sample = shot.sample(frame);
-    const FrameCamera camera = make_frame_camera(sample.pose, path.width, path.height);
-    const FrameBuffer image = render_frame(render_scene, camera, frame_settings, frame);
-    const Canvas overlay = draw_frame_overlay(camera, path, shot, frame, &render_scene.tracer());
-    write(frame_output_path((job.output_dir / "frame_####.png").string(), frame), image, overlay,
-          view_metadata(camera, frame, sample.time, settings_text));
+    report.files.push_back(review_frames.file_of(frame));
+    log << "camanim: wrote " << review_frames.file_of(frame).string() << '\n';
   }
 
   // Contact sheet of every Nth frame.
@@ -193,16 +194,12 @@ PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log) {
     layout.tile_width = job.thumbnail_width;
     layout.tile_height = std::max(1, static_cast<int>(std::lround(job.thumbnail_width * static_cast<double>(path.height) / path.width)));
     layout.font_size = std::max(12, job.thumbnail_width / 22);
-    RenderSettings tile_settings = settings;
-    tile_settings.width = layout.tile_width;
-    tile_settings.height = layout.tile_height;
     auto thumbnail = [&](int frame) {
-      return render_frame(render_scene, make_frame_camera(shot.sample(frame).pose, layout.tile_width, layout.tile_height),
-                          tile_settings, frame);
+      return session.render_view(session.plan().camera(frame, layout.tile_width, layout.tile_height), frame);
     };
     const ContactSheet sheet = build_contact_sheet(contact_sheet_frames(shot.frame_count(), job.sheet_every), thumbnail,
                                                    [&](int frame) { return frame / shot.fps(); }, layout, shot_caption);
-    write(job.output_dir / "contact_sheet.png", sheet.image, sheet.labels, view_metadata(FrameCamera{}, 0, 0.0, settings_text));
+    write(job.output_dir / "contact_sheet.png", sheet.image, sheet.labels, view_metadata(FrameCamera{}, settings_text));
   }
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return report;

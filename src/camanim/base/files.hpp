@@ -1,0 +1,61 @@
+// Input files read whole with limits, and output files written atomically: a
+// hidden temporary beside the target, renamed over it only once complete.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace camanim {
+
+// Path files, manifests and sidecars are small; anything larger is a mistake.
+inline constexpr std::uint64_t kMaxTextFileBytes = std::uint64_t{64} << 20;
+
+// The whole contents of a regular file of at most `max_bytes`. FIFOs, devices
+// and directories are refused without blocking (the file is opened with
+// O_NONBLOCK and checked with fstat, so a symlink to /dev/zero or a FIFO with
+// no writer is an error, not a hang). `what` names the file's role in
+// messages ("path file", "manifest"). Throws InputError "file: problem".
+std::string read_input_file(const std::filesystem::path& file, std::string_view what,
+                            std::uint64_t max_bytes = kMaxTextFileBytes);
+
+// Fails with InputError unless `file` is a regular file (following symlinks).
+void require_regular_file(const std::filesystem::path& file, std::string_view what);
+
+// Files written under temporary names and renamed over their targets by
+// commit(), in the order they were added; the destructor deletes every
+// temporary not yet renamed, so an exception never leaves a partial file.
+class AtomicFiles {
+ public:
+  AtomicFiles() = default;
+  AtomicFiles(const AtomicFiles&) = delete;
+  AtomicFiles& operator=(const AtomicFiles&) = delete;
+  ~AtomicFiles();
+
+  // A fresh temporary in `target`'s folder with the target's extension last,
+  // because image writers pick the format by extension:
+  // frame_0001.png -> .frame_0001.tmp-<pid>-<n>.png
+  std::filesystem::path add(const std::filesystem::path& target);
+
+  // Renames every temporary over its target. Throws OutputError naming the target.
+  void commit();
+
+ private:
+  struct Entry {
+    std::filesystem::path target;
+    std::filesystem::path temporary;
+    bool renamed = false;
+  };
+  std::vector<Entry> entries_;
+};
+
+// Creates `file`'s parent folders when missing. Throws OutputError naming the folder.
+void create_parent_folders(const std::filesystem::path& file);
+
+// Writes `contents` to `file` atomically, creating parent folders. Throws
+// OutputError "file: problem" and leaves no partial file behind.
+void write_file_atomically(const std::filesystem::path& file, std::string_view contents);
+
+}  // namespace camanim

@@ -1,0 +1,5 @@
+# The shot pipeline: specs and plans, the scene library, sessions, frame sinks
+# and the render and preview jobs built from them.
+target_sources(camanim_core PRIVATE
+  shot_plan.cpp scene_library.cpp shot_session.cpp frame_sink.cpp image_sequence_sink.cpp
+  render_job.cpp preview_job.cpp)

@@ -1,0 +1,40 @@
+// Frame sinks receive what a ShotSession renders: image files, comparisons
+// against references, later video and farm status. render_sequence() is the
+// one loop that renders frames and hands each to every sink.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <ostream>
+#include <span>
+#include <vector>
+
+#include "camanim/pipeline/shot_session.hpp"
+#include "camanim/sequence/progress.hpp"
+
+namespace camanim {
+
+// Shared so that a sink may keep a frame past consume() (a background write) without a copy.
+using FramePtr = std::shared_ptr<const RenderedFrame>;
+
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  // Receives each rendered frame, in the order rendered.
+  virtual void consume(const ShotSession& session, const FramePtr& frame) = 0;
+  // After the last frame: completes pending work (and reports its errors).
+  virtual void finish() {}
+};
+
+struct SequenceReport {
+  int frames_rendered = 0;
+  double render_seconds = 0.0;  // inside render_frame()
+  std::uint64_t rays = 0;
+};
+
+// Renders `frames` in order, hands each frame to every sink, reports progress
+// (when given) and warns on `log` about non-finite samples; then finishes every sink.
+SequenceReport render_sequence(const ShotSession& session, std::span<const int> frames,
+                               std::span<FrameSink* const> sinks, ProgressReporter* progress, std::ostream& log);
+
+}  // namespace camanim

@@ -1,0 +1,37 @@
+// `camanim render` as a library call: a shot session feeding an image-sequence
+// sink, from files to frames on disk.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <utility>
+
+#include "camanim/pipeline/image_sequence_sink.hpp"
+#include "camanim/pipeline/shot_spec.hpp"
+
+namespace camanim {
+
+struct RenderJob {
+  ShotSpec shot;
+  ImageSequenceOptions output;                // -o pattern, --overwrite, --skip-existing, --overlay path
+  std::optional<std::pair<int, int>> pixel;  // print this pixel of each frame; write nothing
+};
+
+struct RenderReport {
+  int frames_rendered = 0;
+  int frames_skipped = 0;
+  double load_seconds = 0.0;    // reading the scene, path and environment map
+  double build_seconds = 0.0;   // BVH, lights, environment
+  double render_seconds = 0.0;  // inside render_frame()
+  double write_seconds = 0.0;
+  double total_seconds = 0.0;
+  std::uint64_t rays = 0;
+};
+
+// Runs the job. Problems with the inputs throw InputError before anything is
+// written; frames are written atomically; progress and warnings go to `log`,
+// --pixel values to `out`.
+RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is_terminal, std::ostream& out);
+
+}  // namespace camanim

@@ -1,0 +1,63 @@
+#include "camanim/pipeline/scene_library.hpp"
+
+#include <chrono>
+
+#include "camanim/base/hash.hpp"
+#include "camanim/image/float_image.hpp"
+#include "camanim/scene/gltf_loader.hpp"
+
+namespace camanim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+}  // namespace
+
+LoadedScene SceneLibrary::get(const ShotSpec& spec, std::ostream& log) {
+  LoadedScene loaded;
+  const auto load_start = Clock::now();
+  const std::string scene_key =
+      spec.scene_file.string() + "|" + std::to_string(spec.scene_index) + "|" + (spec.lenient ? "lenient" : "strict");
+  auto scene = scenes_.find(scene_key);
+  if (scene == scenes_.end()) {
+    GltfLoadOptions options;
+    options.scene_index = spec.scene_index;
+    options.lenient = spec.lenient;
+    SceneEntry entry{std::make_unique<Scene>(load_gltf(spec.scene_file, options)), {}};
+    for (const std::string& warning : entry.scene->warnings) log << "camanim: warning: " << warning << '\n';
+    Hasher content;
+    content.add_file(spec.scene_file);
+    content.add(std::to_string(spec.scene_index));
+    entry.content_hash = content.hex();
+    scene = scenes_.emplace(scene_key, std::move(entry)).first;
+  }
+
+  const LightingSettings& lighting = spec.settings.lighting;
+  const bool has_map = lighting.environment.kind == EnvironmentKind::map;
+  const std::string render_key =
+      scene_key + "|" + describe_lighting(lighting) + (has_map ? "|" + lighting.environment.map.string() : "");
+  auto built = render_scenes_.find(render_key);
+  if (built == render_scenes_.end()) {
+    FloatImage environment_map;
+    Hasher content;
+    content.add(scene->second.content_hash);
+    if (has_map) {
+      environment_map = read_float_image(lighting.environment.map);
+      content.add_file(lighting.environment.map);
+    }
+    loaded.load_seconds = seconds_since(load_start);
+    const auto build_start = Clock::now();
+    RenderEntry entry{std::make_unique<RenderScene>(*scene->second.scene, lighting, std::move(environment_map)), content.hex()};
+    loaded.build_seconds = seconds_since(build_start);
+    built = render_scenes_.emplace(render_key, std::move(entry)).first;
+  }
+  loaded.scene = scene->second.scene.get();
+  loaded.render_scene = built->second.render_scene.get();
+  loaded.content_hash = built->second.content_hash;
+  return loaded;
+}
+
+}  // namespace camanim

@@ -1,0 +1,47 @@
+#include "camanim/pipeline/shot_plan.hpp"
+
+#include "camanim/base/errors.hpp"
+#include "camanim/sequence/frame_list.hpp"
+
+namespace camanim {
+
+namespace {
+
+// The resolution comes from an option or from the path file; the message names the one that set it.
+void check_frame_size(const ShotSpec& spec, const CameraPath& path, int width, int height) {
+  if (width >= 1 && height >= 1 && width <= 65536 && height <= 65536 &&
+      static_cast<long long>(width) * height <= kMaxFramePixels)
+    return;
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (spec.width || spec.height)
+    throw InputError(located_message("", spec.resolution_source, size + " is not a usable frame size"));
+  throw InputError(located_message(path.source, "resolution", size + " is not a usable frame size"));
+}
+
+}  // namespace
+
+FrameCamera shot_camera(const CameraPath& path, const PathSample& sample, int width, int height) {
+  FrameCamera camera = make_frame_camera(sample.pose, width, height);
+  camera.aperture_radius = path.aperture_radius;
+  camera.focus_distance = path.focus_distance;
+  return camera;
+}
+
+ShotPlan::ShotPlan(ShotSpec spec) : spec_(std::move(spec)) {
+  path_ = std::make_unique<CameraPath>(load_path_file(spec_.path_file));
+  shot_ = std::make_unique<Shot>(*path_);
+  frames_ = parse_frame_list(spec_.frames, shot_->frame_count(), spec_.frames_source);
+  width_ = spec_.width.value_or(path_->width);
+  height_ = spec_.height.value_or(path_->height);
+  check_frame_size(spec_, *path_, width_, height_);
+  if (spec_.batches < 1 || spec_.batches > spec_.settings.samples_per_pixel())
+    throw InputError(located_message("", "batches", "need at least one sample each: spp " +
+                                                        std::to_string(spec_.settings.samples_per_pixel()) + ", batches " +
+                                                        std::to_string(spec_.batches)));
+}
+
+FrameCamera ShotPlan::camera(int frame, int width, int height) const {
+  return shot_camera(*path_, shot_->sample(frame), width, height);
+}
+
+}  // namespace camanim

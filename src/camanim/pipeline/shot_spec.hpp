@@ -1,0 +1,35 @@
+// What a shot is rendered from: the files, the frames and every setting that
+// changes its pixels. The CLI and regression manifests fill the same struct
+// from the same defaults, so `render` and `regress` agree on every default.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "camanim/image/frame_output.hpp"
+#include "camanim/render/render_settings.hpp"
+
+namespace camanim {
+
+struct ShotSpec {
+  std::filesystem::path scene_file;
+  int scene_index = -1;  // glTF scene; -1 = the file's default scene
+  bool lenient = false;  // missing textures warn instead of failing
+  std::filesystem::path path_file;
+  std::string frames;                // Blender-style list; empty = every frame
+  std::optional<int> width, height;  // override the path's resolution
+  // settings.transparent_background is derived from output.write_alpha.
+  RenderSettings settings;
+  OutputSettings output{.write_alpha = false};
+  // Each frame is the mean of this many independent renders of spp / batches
+  // samples (seeds from batch_seed()); regression tests compare their statistics.
+  int batches = 1;
+  int threads = 0;  // worker threads, 0 = all cores; never changes the pixels
+  // Where the frame list and the resolution override came from, for messages:
+  // the options, or a manifest's "file: cases[2].frames".
+  std::string frames_source = "--frames";
+  std::string resolution_source = "--resolution";
+};
+
+}  // namespace camanim
