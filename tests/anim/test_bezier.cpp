@@ -20,7 +20,7 @@ std::array<glm::dvec3, 4> random_cubic(Random& random) {
 
 }  // namespace
 
-TEST_CASE("bezier: Bernstein basis is a partition of unity with 0 <= B_i <= 1 on [0, 1]", "[bezier]") {
+TEST_CASE("bezier: Bernstein basis is a partition of unity with 0 <= B_i <= 1 on [0, 1]", "[unit][bezier]") {
   for (int degree = 1; degree <= 7; ++degree) {
     for (int step = 0; step <= 100; ++step) {
       const double u = step / 100.0;
@@ -36,7 +36,7 @@ TEST_CASE("bezier: Bernstein basis is a partition of unity with 0 <= B_i <= 1 on
   }
 }
 
-TEST_CASE("bezier: cubic Bernstein basis is C(3,i) u^i (1-u)^(3-i)", "[bezier]") {
+TEST_CASE("bezier: cubic Bernstein basis is C(3,i) u^i (1-u)^(3-i)", "[unit][bezier]") {
   const double u = 0.3;
   CHECK(bernstein(3, 0, u) == Approx(0.7 * 0.7 * 0.7));
   CHECK(bernstein(3, 1, u) == Approx(3 * 0.3 * 0.7 * 0.7));
@@ -46,7 +46,7 @@ TEST_CASE("bezier: cubic Bernstein basis is C(3,i) u^i (1-u)^(3-i)", "[bezier]")
   CHECK(binomial(7, 3) == 35.0);
 }
 
-TEST_CASE("bezier: c(0) = p0 and c(1) = p3", "[bezier]") {
+TEST_CASE("bezier: c(0) = p0 and c(1) = p3", "[unit][bezier]") {
   Random random(1);
   for (int trial = 0; trial < 100; ++trial) {
     const auto p = random_cubic(random);
@@ -55,7 +55,7 @@ TEST_CASE("bezier: c(0) = p0 and c(1) = p3", "[bezier]") {
   }
 }
 
-TEST_CASE("bezier: de Casteljau equals the Bernstein form for any degree", "[bezier]") {
+TEST_CASE("bezier: de Casteljau equals the Bernstein form for any degree", "[unit][bezier]") {
   Random random(2);
   for (int degree = 0; degree <= 8; ++degree) {
     for (int trial = 0; trial < 20; ++trial) {
@@ -69,14 +69,14 @@ TEST_CASE("bezier: de Casteljau equals the Bernstein form for any degree", "[bez
   }
 }
 
-TEST_CASE("bezier: fixed-size and any-degree de Casteljau agree", "[bezier]") {
+TEST_CASE("bezier: fixed-size and any-degree de Casteljau agree", "[unit][bezier]") {
   Random random(3);
   const auto p = random_cubic(random);
   for (double u : {0.0, 0.25, 0.5, 0.9, 1.0})
     REQUIRE(distance(de_casteljau(p, u), de_casteljau(std::span<const glm::dvec3>(p), u)) < 1e-14);
 }
 
-TEST_CASE("bezier: derivative at the ends is 3 (p1 - p0) and 3 (p3 - p2)", "[bezier]") {
+TEST_CASE("bezier: derivative at the ends is 3 (p1 - p0) and 3 (p3 - p2)", "[unit][bezier]") {
   Random random(4);
   for (int trial = 0; trial < 50; ++trial) {
     const auto p = random_cubic(random);
@@ -85,7 +85,7 @@ TEST_CASE("bezier: derivative at the ends is 3 (p1 - p0) and 3 (p3 - p2)", "[bez
   }
 }
 
-TEST_CASE("bezier: derivative matches a central finite difference", "[bezier]") {
+TEST_CASE("bezier: derivative matches a central finite difference", "[unit][bezier]") {
   Random random(5);
   for (int trial = 0; trial < 50; ++trial) {
     const auto p = random_cubic(random);
@@ -96,7 +96,7 @@ TEST_CASE("bezier: derivative matches a central finite difference", "[bezier]") 
   }
 }
 
-TEST_CASE("bezier: scalar derivative follows the Bernstein form differentiated term by term", "[bezier]") {
+TEST_CASE("bezier: scalar derivative follows the Bernstein form differentiated term by term", "[unit][bezier]") {
   const std::array<double, 4> p{0.5, -1.0, 2.0, 0.25};
   for (double u : {0.1, 0.4, 0.8}) {
     // d/du sum p_i C(3,i) [i u^(i-1) (1-u)^(3-i) - (3-i) u^i (1-u)^(2-i)]
@@ -110,7 +110,7 @@ TEST_CASE("bezier: scalar derivative follows the Bernstein form differentiated t
   }
 }
 
-TEST_CASE("bezier: controls above t = 0, 1/3, 2/3, 1 reproduce t (linear precision)", "[bezier]") {
+TEST_CASE("bezier: controls above t = 0, 1/3, 2/3, 1 reproduce t (linear precision)", "[unit][bezier]") {
   const std::array<double, 4> p{0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0};
   for (int step = 0; step <= 20; ++step) {
     const double u = step / 20.0;
@@ -118,7 +118,7 @@ TEST_CASE("bezier: controls above t = 0, 1/3, 2/3, 1 reproduce t (linear precisi
   }
 }
 
-TEST_CASE("bezier: affine maps commute with evaluation (affine invariance)", "[bezier]") {
+TEST_CASE("bezier: affine maps commute with evaluation (affine invariance)", "[unit][bezier]") {
   Random random(6);
   const glm::dmat3 linear(random.vec3(1), random.vec3(1), random.vec3(1));
   const glm::dvec3 offset = random.vec3();
@@ -131,14 +131,14 @@ TEST_CASE("bezier: affine maps commute with evaluation (affine invariance)", "[b
   }
 }
 
-TEST_CASE("bezier: adding a constant to the controls adds it to the curve", "[bezier]") {
+TEST_CASE("bezier: adding a constant to the controls adds it to the curve", "[unit][bezier]") {
   const std::array<double, 4> p{1.0, 4.0, -2.0, 3.0};
   std::array<double, 4> shifted = p;
   for (double& value : shifted) value += 7.5;
   for (double u : {0.0, 0.2, 0.5, 0.7, 1.0}) REQUIRE(de_casteljau(shifted, u) == Approx(de_casteljau(p, u) + 7.5));
 }
 
-TEST_CASE("bezier: the curve lies in the convex hull of its controls", "[bezier]") {
+TEST_CASE("bezier: the curve lies in the convex hull of its controls", "[unit][bezier]") {
   // A point is in the hull iff no direction separates it: dot(c, d) <= max_i dot(p_i, d).
   Random random(7);
   for (int trial = 0; trial < 50; ++trial) {
@@ -153,7 +153,7 @@ TEST_CASE("bezier: the curve lies in the convex hull of its controls", "[bezier]
   }
 }
 
-TEST_CASE("bezier: stitching with l3 = r0 is C0, and 3(l3 - l2) = 3(r1 - r0) is C1", "[bezier]") {
+TEST_CASE("bezier: stitching with l3 = r0 is C0, and 3(l3 - l2) = 3(r1 - r0) is C1", "[unit][bezier]") {
   Random random(8);
   const auto left = random_cubic(random);
   std::array<glm::dvec3, 4> right{left[3], left[3] + (left[3] - left[2]), random.vec3(), random.vec3()};

@@ -42,7 +42,7 @@ glm::dvec3 velocity_at(const CubicSegment<glm::dvec3>& segment, double u) {
 
 }  // namespace
 
-TEST_CASE("catmull-rom: evenly spaced keys give exactly the 1/6 rule's controls", "[catmull-rom]") {
+TEST_CASE("catmull-rom: evenly spaced keys give exactly the 1/6 rule's controls", "[unit][catmull-rom]") {
   Random random(11);
   const Keys keys = random_keys(random, 6, false);
   // phantom uses the keys as c(-1)..c(n+1) directly, with no added neighbours.
@@ -59,7 +59,7 @@ TEST_CASE("catmull-rom: evenly spaced keys give exactly the 1/6 rule's controls"
   }
 }
 
-TEST_CASE("catmull-rom: the spline passes through every key", "[catmull-rom]") {
+TEST_CASE("catmull-rom: the spline passes through every key", "[unit][catmull-rom]") {
   Random random(12);
   for (EndCondition ends : {EndCondition::clamp, EndCondition::reflect, EndCondition::loop}) {
     for (bool uneven : {false, true}) {
@@ -72,7 +72,7 @@ TEST_CASE("catmull-rom: the spline passes through every key", "[catmull-rom]") {
   }
 }
 
-TEST_CASE("catmull-rom: velocity is continuous at keys, even for uneven key times", "[catmull-rom]") {
+TEST_CASE("catmull-rom: velocity is continuous at keys, even for uneven key times", "[unit][catmull-rom]") {
   Random random(13);
   for (EndCondition ends : {EndCondition::clamp, EndCondition::reflect, EndCondition::phantom, EndCondition::loop}) {
     const Keys keys = random_keys(random, 8, true);
@@ -86,7 +86,7 @@ TEST_CASE("catmull-rom: velocity is continuous at keys, even for uneven key time
   }
 }
 
-TEST_CASE("catmull-rom: key velocity is the secant over the neighbours in units per second", "[catmull-rom]") {
+TEST_CASE("catmull-rom: key velocity is the secant over the neighbours in units per second", "[unit][catmull-rom]") {
   Random random(14);
   const Keys keys = random_keys(random, 5, true);
   const auto segments = bake(keys, EndCondition::clamp);
@@ -96,7 +96,7 @@ TEST_CASE("catmull-rom: key velocity is the secant over the neighbours in units 
   }
 }
 
-TEST_CASE("catmull-rom: an uneven-time C1 check fails for the naive 1/6 rule", "[catmull-rom]") {
+TEST_CASE("catmull-rom: an uneven-time C1 check fails for the naive 1/6 rule", "[unit][catmull-rom]") {
   // Guards the test above: without the time weights, velocity jumps at keys.
   const std::vector<double> t{0.0, 1.0, 4.0};
   const std::vector<double> c{0.0, 1.0, 2.0};
@@ -108,7 +108,7 @@ TEST_CASE("catmull-rom: an uneven-time C1 check fails for the naive 1/6 rule", "
           Approx(bezier_derivative(segments[1].controls, 0.0) / 3.0));
 }
 
-TEST_CASE("catmull-rom: clamp and reflect end velocities", "[catmull-rom]") {
+TEST_CASE("catmull-rom: clamp and reflect end velocities", "[unit][catmull-rom]") {
   const Keys keys{{0.0, 2.0, 3.0}, {glm::dvec3(0), glm::dvec3(4, 0, 0), glm::dvec3(4, 2, 0)}};
   const auto clamped = bake(keys, EndCondition::clamp);
   const auto reflected = bake(keys, EndCondition::reflect);
@@ -119,7 +119,7 @@ TEST_CASE("catmull-rom: clamp and reflect end velocities", "[catmull-rom]") {
   REQUIRE(distance(velocity_at(reflected.back(), 1.0), glm::dvec3(0, 2, 0)) < 1e-12);
 }
 
-TEST_CASE("catmull-rom: reflect on collinear evenly spaced keys is a straight line at constant speed", "[catmull-rom]") {
+TEST_CASE("catmull-rom: reflect on collinear evenly spaced keys is a straight line at constant speed", "[unit][catmull-rom]") {
   const Keys keys{{0, 1, 2, 3}, {glm::dvec3(0), glm::dvec3(1, 2, 3), glm::dvec3(2, 4, 6), glm::dvec3(3, 6, 9)}};
   const auto segments = bake(keys, EndCondition::reflect);
   for (int step = 0; step <= 30; ++step) {
@@ -128,7 +128,7 @@ TEST_CASE("catmull-rom: reflect on collinear evenly spaced keys is a straight li
   }
 }
 
-TEST_CASE("catmull-rom: phantom runs from the second key to the second-to-last", "[catmull-rom]") {
+TEST_CASE("catmull-rom: phantom runs from the second key to the second-to-last", "[unit][catmull-rom]") {
   Random random(15);
   const Keys keys = random_keys(random, 6, true);
   const auto segments = bake(keys, EndCondition::phantom);
@@ -138,7 +138,7 @@ TEST_CASE("catmull-rom: phantom runs from the second key to the second-to-last",
   REQUIRE(eval_segments(segments, keys.times[1]) == keys.values[1]);
 }
 
-TEST_CASE("catmull-rom: loop closes with C0 and C1 across the seam", "[catmull-rom]") {
+TEST_CASE("catmull-rom: loop closes with C0 and C1 across the seam", "[unit][catmull-rom]") {
   Random random(16);
   const Keys keys = random_keys(random, 5, true);
   const double period = keys.times.back() - keys.times.front() + 1.7;
@@ -149,7 +149,7 @@ TEST_CASE("catmull-rom: loop closes with C0 and C1 across the seam", "[catmull-r
   REQUIRE(distance(velocity_at(segments.back(), 1.0), velocity_at(segments.front(), 0.0)) < 1e-10);
 }
 
-TEST_CASE("catmull-rom: find_segment maps times to segments and local u", "[catmull-rom]") {
+TEST_CASE("catmull-rom: find_segment maps times to segments and local u", "[unit][catmull-rom]") {
   const Keys keys{{0.0, 1.0, 3.0}, {glm::dvec3(0), glm::dvec3(1), glm::dvec3(2)}};
   const auto segments = bake(keys, EndCondition::clamp);
   CHECK(find_segment(segments, 0.5).segment == 0);
@@ -161,7 +161,7 @@ TEST_CASE("catmull-rom: find_segment maps times to segments and local u", "[catm
   CHECK(find_segment(segments, 9.0).u == 1.0);
 }
 
-TEST_CASE("catmull-rom: end-condition names round-trip through the table", "[catmull-rom]") {
+TEST_CASE("catmull-rom: end-condition names round-trip through the table", "[unit][catmull-rom]") {
   for (const EndConditionInfo& info : kEndConditions) REQUIRE(parse_end_condition(info.name) == info.value);
   REQUIRE_FALSE(parse_end_condition("clamped").has_value());
   REQUIRE(min_key_count(EndCondition::phantom) == 4);

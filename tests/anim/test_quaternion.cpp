@@ -75,7 +75,7 @@ glm::dvec3 numeric_rate(const CubicSegment<Quat>& s, double u, double direction)
 
 }  // namespace
 
-TEST_CASE("quaternion: log and exp are inverse and stable at tiny angles", "[quaternion]") {
+TEST_CASE("quaternion: log and exp are inverse and stable at tiny angles", "[unit][quaternion]") {
   Random random(21);
   for (int trial = 0; trial < 100; ++trial) {
     const Quat q = short_arc(random.rotation());
@@ -87,7 +87,7 @@ TEST_CASE("quaternion: log and exp are inverse and stable at tiny angles", "[qua
   REQUIRE(glm::length(quat_log(Quat(1, 0, 0, 0))) == 0.0);
 }
 
-TEST_CASE("quaternion: powers take the short arc for q and -q alike", "[quaternion]") {
+TEST_CASE("quaternion: powers take the short arc for q and -q alike", "[unit][quaternion]") {
   const Quat q = about_y(glm::radians(100.0));
   for (const Quat& representative : {q, -q}) {
     const Quat half = quat_pow(representative, 0.5);
@@ -95,7 +95,7 @@ TEST_CASE("quaternion: powers take the short arc for q and -q alike", "[quaterni
   }
 }
 
-TEST_CASE("quaternion: quat_lerp agrees with the textbook slerp formula and glm::slerp", "[quaternion]") {
+TEST_CASE("quaternion: quat_lerp agrees with the textbook slerp formula and glm::slerp", "[unit][quaternion]") {
   Random random(22);
   for (int trial = 0; trial < 200; ++trial) {
     const Quat a = random.rotation();
@@ -107,7 +107,7 @@ TEST_CASE("quaternion: quat_lerp agrees with the textbook slerp formula and glm:
   }
 }
 
-TEST_CASE("quaternion: pinned GLM 0.9.9.8 behaviour on opposite hemispheres", "[quaternion][glm]") {
+TEST_CASE("quaternion: pinned GLM 0.9.9.8 behaviour on opposite hemispheres", "[unit][quaternion][glm]") {
   // camanim relies on its own quat_pow/quat_log; glm::slerp is only a test oracle.
   const Quat a(1, 0, 0, 0);
   const Quat b = -about_y(glm::radians(90.0));  // same rotation as +90 degrees, w < 0
@@ -122,7 +122,7 @@ TEST_CASE("quaternion: pinned GLM 0.9.9.8 behaviour on opposite hemispheres", "[
   REQUIRE(glm::degrees(angle_between(a, quat_pow(b, 0.5))) == Approx(45.0));
 }
 
-TEST_CASE("quaternion spline: samples stay unit length and keys are hit", "[quaternion]") {
+TEST_CASE("quaternion spline: samples stay unit length and keys are hit", "[unit][quaternion]") {
   Random random(23);
   for (EndCondition ends : {EndCondition::clamp, EndCondition::reflect, EndCondition::loop}) {
     for (RotationTangents tangents : {RotationTangents::secant, RotationTangents::log_average}) {
@@ -140,7 +140,7 @@ TEST_CASE("quaternion spline: samples stay unit length and keys are hit", "[quat
   }
 }
 
-TEST_CASE("quaternion spline: negating any key changes nothing (q and -q)", "[quaternion]") {
+TEST_CASE("quaternion spline: negating any key changes nothing (q and -q)", "[unit][quaternion]") {
   Random random(24);
   QuatKeys keys = random_quat_keys(random, 6, false, 1.5);
   const auto reference = bake(keys, EndCondition::clamp);
@@ -153,7 +153,7 @@ TEST_CASE("quaternion spline: negating any key changes nothing (q and -q)", "[qu
   }
 }
 
-TEST_CASE("quaternion spline: keys on opposite hemispheres never spin 360 degrees", "[quaternion]") {
+TEST_CASE("quaternion spline: keys on opposite hemispheres never spin 360 degrees", "[unit][quaternion]") {
   // 0, 30, 60 degrees about Y, with the middle key stored as -q.
   const QuatKeys keys{{0, 1, 2}, {about_y(0), -about_y(glm::radians(30.0)), about_y(glm::radians(60.0))}};
   const auto segments = bake(keys, EndCondition::clamp);
@@ -167,7 +167,7 @@ TEST_CASE("quaternion spline: keys on opposite hemispheres never spin 360 degree
   REQUIRE(glm::degrees(travelled) == Approx(60.0).epsilon(1e-6));
 }
 
-TEST_CASE("quaternion spline: constant-rate rotation about one axis has constant angular speed", "[quaternion]") {
+TEST_CASE("quaternion spline: constant-rate rotation about one axis has constant angular speed", "[unit][quaternion]") {
   // 40 degrees per second about Y; reflect ends extend the rate past the ends.
   QuatKeys keys;
   for (int i = 0; i < 6; ++i) {
@@ -184,7 +184,7 @@ TEST_CASE("quaternion spline: constant-rate rotation about one axis has constant
   }
 }
 
-TEST_CASE("quaternion spline: angular velocity is continuous at keys", "[quaternion]") {
+TEST_CASE("quaternion spline: angular velocity is continuous at keys", "[unit][quaternion]") {
   Random random(25);
   for (RotationTangents tangents : {RotationTangents::secant, RotationTangents::log_average}) {
     for (EndCondition ends : {EndCondition::clamp, EndCondition::reflect, EndCondition::phantom, EndCondition::loop}) {
@@ -202,7 +202,7 @@ TEST_CASE("quaternion spline: angular velocity is continuous at keys", "[quatern
   }
 }
 
-TEST_CASE("quaternion spline: even keys give the secant controls with exponent 1/6", "[quaternion]") {
+TEST_CASE("quaternion spline: even keys give the secant controls with exponent 1/6", "[unit][quaternion]") {
   Random random(26);
   QuatKeys keys = random_quat_keys(random, 5, false, 1.0);
   for (std::size_t i = 1; i < keys.values.size(); ++i)
@@ -218,7 +218,7 @@ TEST_CASE("quaternion spline: even keys give the secant controls with exponent 1
   }
 }
 
-TEST_CASE("quaternion spline: reflect end uses q(-1) = q0 q1^-1 q0", "[quaternion]") {
+TEST_CASE("quaternion spline: reflect end uses q(-1) = q0 q1^-1 q0", "[unit][quaternion]") {
   const QuatKeys keys{{0, 1, 2}, {about_y(0.2), glm::angleAxis(0.7, glm::normalize(glm::dvec3(1, 1, 0))), about_y(1.0)}};
   const auto segments = bake(keys, EndCondition::reflect);
   const Quat before = keys.values[0] * glm::conjugate(keys.values[1]) * keys.values[0];
@@ -229,7 +229,7 @@ TEST_CASE("quaternion spline: reflect end uses q(-1) = q0 q1^-1 q0", "[quaternio
                                                      keys.values[0]) < 1e-12);
 }
 
-TEST_CASE("quaternion spline: neighbouring samples never jump by a large angle", "[quaternion]") {
+TEST_CASE("quaternion spline: neighbouring samples never jump by a large angle", "[unit][quaternion]") {
   Random random(27);
   const QuatKeys keys = random_quat_keys(random, 8, true, 2.8);
   const auto segments = bake(keys, EndCondition::clamp);
@@ -244,7 +244,7 @@ TEST_CASE("quaternion spline: neighbouring samples never jump by a large angle",
   }
 }
 
-TEST_CASE("quaternion spline: secant and log-average agree about one axis with even keys, and differ otherwise", "[quaternion]") {
+TEST_CASE("quaternion spline: secant and log-average agree about one axis with even keys, and differ otherwise", "[unit][quaternion]") {
   QuatKeys coaxial{{0, 1, 2, 3}, {about_y(0), about_y(0.5), about_y(1.5), about_y(1.7)}};
   const auto secant = bake(coaxial, EndCondition::clamp, RotationTangents::secant);
   const auto average = bake(coaxial, EndCondition::clamp, RotationTangents::log_average);
@@ -264,7 +264,7 @@ TEST_CASE("quaternion spline: secant and log-average agree about one axis with e
   REQUIRE(angle_between(eval_rotation(secant3, 1.5), eval_rotation(average3, 1.5)) > 1e-6);
 }
 
-TEST_CASE("quaternion spline: secant about one axis is the scalar Catmull-Rom of the angle, for uneven keys too", "[quaternion]") {
+TEST_CASE("quaternion spline: secant about one axis is the scalar Catmull-Rom of the angle, for uneven keys too", "[unit][quaternion]") {
   const std::vector<double> times{0.0, 0.4, 1.9, 2.3, 4.0};
   const std::vector<double> angles{0.1, 0.6, 1.4, 1.2, 2.0};
   QuatKeys keys{times, {}};
@@ -280,7 +280,7 @@ TEST_CASE("quaternion spline: secant about one axis is the scalar Catmull-Rom of
   }
 }
 
-TEST_CASE("quaternion spline: tangent names round-trip, and the old name seed still means secant", "[quaternion]") {
+TEST_CASE("quaternion spline: tangent names round-trip, and the old name seed still means secant", "[unit][quaternion]") {
   REQUIRE(parse_rotation_tangents("secant") == RotationTangents::secant);
   REQUIRE(parse_rotation_tangents("log-average") == RotationTangents::log_average);
   REQUIRE(to_string(RotationTangents::secant) == "secant");

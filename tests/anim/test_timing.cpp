@@ -37,7 +37,7 @@ double polyline_length(const CameraTrack& track, double t0, double t1, int steps
 
 }  // namespace
 
-TEST_CASE("timing: ease profile runs from 0 to 1 with a continuous trapezoidal rate", "[timing]") {
+TEST_CASE("timing: ease profile runs from 0 to 1 with a continuous trapezoidal rate", "[unit][timing]") {
   const EaseProfile ease{10.0, 2.0, 3.0};
   REQUIRE(ease.progress(0.0) == 0.0);
   REQUIRE(ease.progress(10.0) == Approx(1.0));
@@ -59,14 +59,14 @@ TEST_CASE("timing: ease profile runs from 0 to 1 with a continuous trapezoidal r
   REQUIRE(linear.progress(1.0) == Approx(0.25));
 }
 
-TEST_CASE("timing: arc length of a straight segment is exact", "[timing]") {
+TEST_CASE("timing: arc length of a straight segment is exact", "[unit][timing]") {
   const std::vector<CameraKey> keys{{0.0, glm::dvec3(0), Quat(1, 0, 0, 0), 45}, {2.0, glm::dvec3(3, 4, 0), Quat(1, 0, 0, 0), 45}};
   const CameraTrack track(keys, {});
   const ArcLengthTable table(track.position_segments());
   REQUIRE(table.total_length() == Approx(5.0).epsilon(1e-12));
 }
 
-TEST_CASE("timing: arc length table agrees with a dense polyline and inverts", "[timing]") {
+TEST_CASE("timing: arc length table agrees with a dense polyline and inverts", "[unit][timing]") {
   Random random(31);
   const CameraTrack track(random_track_keys(random, 6), {});
   const ArcLengthTable table(track.position_segments());
@@ -78,7 +78,7 @@ TEST_CASE("timing: arc length table agrees with a dense polyline and inverts", "
   }
 }
 
-TEST_CASE("timing: constant-speed frames are equally spaced along the path to 1e-4 of its length", "[timing]") {
+TEST_CASE("timing: constant-speed frames are equally spaced along the path to 1e-4 of its length", "[unit][timing]") {
   Random random(32);
   for (const TimingOptions& options : {TimingOptions{TimingMode::constant_speed, 0.0, 0.0}}) {
     const CameraTrack track(random_track_keys(random, 7), {});
@@ -96,7 +96,7 @@ TEST_CASE("timing: constant-speed frames are equally spaced along the path to 1e
   }
 }
 
-TEST_CASE("timing: ease-in and ease-out start and stop at rest and cover the whole path", "[timing]") {
+TEST_CASE("timing: ease-in and ease-out start and stop at rest and cover the whole path", "[unit][timing]") {
   Random random(33);
   const CameraTrack track(random_track_keys(random, 5), {});
   const ShotClock clock(track, {TimingMode::constant_speed, 1.0, 1.5});
@@ -108,7 +108,7 @@ TEST_CASE("timing: ease-in and ease-out start and stop at rest and cover the who
   REQUIRE(keys_clock.speed(0.0) == 0.0);
 }
 
-TEST_CASE("timing: keys mode passes each key at its time", "[timing]") {
+TEST_CASE("timing: keys mode passes each key at its time", "[unit][timing]") {
   Random random(34);
   const auto keys = random_track_keys(random, 5);
   const CameraTrack track(keys, {});
@@ -117,7 +117,7 @@ TEST_CASE("timing: keys mode passes each key at its time", "[timing]") {
   REQUIRE(clock.speed(0.3) == Approx(glm::length(track.velocity_at(keys.front().time + 0.3))));
 }
 
-TEST_CASE("timing: constant speed on a zero-length path is refused", "[timing]") {
+TEST_CASE("timing: constant speed on a zero-length path is refused", "[unit][timing]") {
   const std::vector<CameraKey> keys{{0.0, glm::dvec3(1), Quat(1, 0, 0, 0), 45}, {1.0, glm::dvec3(1), Quat(0, 1, 0, 0), 45}};
   const CameraTrack track(keys, {});
   REQUIRE_THROWS_AS(ShotClock(track, {TimingMode::constant_speed, 0.0, 0.0}), std::invalid_argument);

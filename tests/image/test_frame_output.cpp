@@ -22,35 +22,15 @@
 #include "camanim/base/errors.hpp"
 #include "camanim/image/frame_output.hpp"
 #include "camanim/image/srgb.hpp"
+#include "support/temp_folder.hpp"
 
 using namespace camanim;
+using camanim::testing::TempFolder;
 namespace fs = std::filesystem;
 
 namespace {
 
 // A fresh empty directory, removed with its contents afterwards.
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() /
-            ("camanim-test-image-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::permissions(path_, fs::perms::owner_all, fs::perm_options::add, ignored);
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
 
 std::vector<std::string> names_in(const fs::path& directory) {
   std::vector<std::string> names;
@@ -139,7 +119,7 @@ OutputSettings no_tone_map(int bits = 0) {
 
 }  // namespace
 
-TEST_CASE("image: tone map names round trip through the table", "[image]") {
+TEST_CASE("image: tone map names round trip through the table", "[unit][image]") {
   for (const ToneMapInfo& info : kToneMaps) {
     CHECK(to_string(info.value) == info.name);
     CHECK(parse_tone_map(info.name) == info.value);
@@ -149,7 +129,7 @@ TEST_CASE("image: tone map names round trip through the table", "[image]") {
   CHECK(OutputSettings{}.tone_map == ToneMap::aces);
 }
 
-TEST_CASE("image: sRGB OETF and tone maps at known points", "[image]") {
+TEST_CASE("image: sRGB OETF and tone maps at known points", "[unit][image]") {
   // The piecewise sRGB curve, not a 2.2 gamma: linear 0.5 encodes to 0.7354 (188/255).
   CHECK(srgb_oetf(0.5f) == Approx(0.735356983).epsilon(1e-6));
   CHECK(std::lround(display_encode(0.5f, ToneMap::none, 0.0) * 255.0f) == 188);
@@ -177,8 +157,8 @@ TEST_CASE("image: sRGB OETF and tone maps at known points", "[image]") {
   CHECK(display_encode(1.0f, ToneMap::none, -1.0) == display_encode(0.5f, ToneMap::none, 0.0));
 }
 
-TEST_CASE("image: 8-bit PNG round trip stores sRGB values, row 0 at the top", "[image]") {
-  TempDir dir;
+TEST_CASE("image: 8-bit PNG round trip stores sRGB values, row 0 at the top", "[unit][image]") {
+  TempFolder dir;
   FrameBuffer buffer;
   buffer.width = 2;
   buffer.height = 2;
@@ -196,11 +176,11 @@ TEST_CASE("image: 8-bit PNG round trip stores sRGB values, row 0 at the top", "[
   // Unassociated alpha in PNG: (0.25, 0.5) is colour 0.5 at half coverage.
   CHECK(std::vector<unsigned>(values.begin() + 8, values.end()) ==
         std::vector<unsigned>{0, 0, 0, 0, 188, 188, 188, 128});
-  CHECK(names_in(dir.path()) == std::vector<std::string>{"frame_0011.png"});
+  CHECK(names_in(dir.path) == std::vector<std::string>{"frame_0011.png"});
 }
 
-TEST_CASE("image: 16-bit PNG and TIFF quantise with rounding", "[image]") {
-  TempDir dir;
+TEST_CASE("image: 16-bit PNG and TIFF quantise with rounding", "[unit][image]") {
+  TempFolder dir;
   const FrameBuffer buffer = flat_frame(3, 2, 0.5f, 0.18f, 0.0f, 1.0f);
   const auto expected = [](double linear) {
     return static_cast<unsigned>(std::lround(reference_srgb(linear) * 65535.0));
@@ -222,8 +202,8 @@ TEST_CASE("image: 16-bit PNG and TIFF quantise with rounding", "[image]") {
   CHECK(read_integers(dir / "g.tif", 8)[0] == 188);
 }
 
-TEST_CASE("image: tone maps and exposure reach the LDR pixels", "[image]") {
-  TempDir dir;
+TEST_CASE("image: tone maps and exposure reach the LDR pixels", "[unit][image]") {
+  TempFolder dir;
   const FrameBuffer buffer = flat_frame(1, 1, 1.0f, 0.5f, 3.0f, 1.0f);
   OutputSettings settings;
   settings.tone_map = ToneMap::reinhard;
@@ -239,8 +219,8 @@ TEST_CASE("image: tone maps and exposure reach the LDR pixels", "[image]") {
   CHECK(read_integers(dir / "a.png", 8)[0] == std::lround(reference_srgb(2.54 / 3.16) * 255.0));
 }
 
-TEST_CASE("image: JPEG has no alpha and is close to the sRGB value", "[image]") {
-  TempDir dir;
+TEST_CASE("image: JPEG has no alpha and is close to the sRGB value", "[unit][image]") {
+  TempFolder dir;
   const FrameBuffer buffer = flat_frame(16, 16, 0.5f, 0.5f, 0.5f, 0.5f);
   for (const char* name : {"f.jpg", "f.JPEG"}) {
     write_frame(dir / name, buffer, no_tone_map(), example_metadata());
@@ -253,8 +233,8 @@ TEST_CASE("image: JPEG has no alpha and is close to the sRGB value", "[image]") 
   CHECK_THROWS_AS(write_frame(dir / "g.jpg", buffer, sixteen, example_metadata()), InputError);
 }
 
-TEST_CASE("image: write_alpha=false writes RGB over black", "[image]") {
-  TempDir dir;
+TEST_CASE("image: write_alpha=false writes RGB over black", "[unit][image]") {
+  TempFolder dir;
   OutputSettings settings = no_tone_map();
   settings.write_alpha = false;
   write_frame(dir / "f.png", flat_frame(1, 1, 0.25f, 0.25f, 0.25f, 0.5f), settings, example_metadata());
@@ -264,8 +244,8 @@ TEST_CASE("image: write_alpha=false writes RGB over black", "[image]") {
   CHECK(read_back(dir / "f.exr").spec.nchannels == 3);
 }
 
-TEST_CASE("image: EXR keeps linear values, exposed but never tone mapped", "[image]") {
-  TempDir dir;
+TEST_CASE("image: EXR keeps linear values, exposed but never tone mapped", "[unit][image]") {
+  TempFolder dir;
   FrameBuffer buffer;
   buffer.width = 2;
   buffer.height = 1;
@@ -305,8 +285,8 @@ TEST_CASE("image: EXR keeps linear values, exposed but never tone mapped", "[ima
   }
 }
 
-TEST_CASE("image: metadata is stored in PNG text chunks and read back", "[image]") {
-  TempDir dir;
+TEST_CASE("image: metadata is stored in PNG text chunks and read back", "[unit][image]") {
+  TempFolder dir;
   const fs::path file = dir / "frame_0011.png";
   write_frame(file, flat_frame(4, 2, 0.5f, 0.5f, 0.5f, 1.0f), OutputSettings{}, example_metadata());
 
@@ -329,8 +309,8 @@ TEST_CASE("image: metadata is stored in PNG text chunks and read back", "[image]
   CHECK(read_frame_fingerprint(file) == std::optional<std::string>("0123456789abcdef"));
 }
 
-TEST_CASE("image: metadata and fingerprint read back from EXR, TIFF and JPEG", "[image]") {
-  TempDir dir;
+TEST_CASE("image: metadata and fingerprint read back from EXR, TIFF and JPEG", "[unit][image]") {
+  TempFolder dir;
   for (const char* name : {"f.exr", "f.tif", "f.jpg"}) {
     const fs::path file = dir / name;
     write_frame(file, flat_frame(8, 8, 0.5f, 0.5f, 0.5f, 1.0f), OutputSettings{}, example_metadata());
@@ -346,22 +326,22 @@ TEST_CASE("image: metadata and fingerprint read back from EXR, TIFF and JPEG", "
   CHECK(exr.spec.get_string_attribute("camanim:vfov") == "40");  // a real EXR attribute
 }
 
-TEST_CASE("image: read_frame_fingerprint is nullopt for missing, foreign or unmarked files", "[image]") {
-  TempDir dir;
+TEST_CASE("image: read_frame_fingerprint is nullopt for missing, foreign or unmarked files", "[unit][image]") {
+  TempFolder dir;
   CHECK_FALSE(read_frame_fingerprint(dir / "missing.png"));
   {
     std::ofstream(dir / "not_an_image.png") << "hello";
   }
   CHECK_FALSE(read_frame_fingerprint(dir / "not_an_image.png"));
-  CHECK_FALSE(read_frame_fingerprint(dir.path()));  // a directory
+  CHECK_FALSE(read_frame_fingerprint(dir.path));  // a directory
   FrameMetadata unmarked = example_metadata();
   unmarked.fingerprint.clear();
   write_frame(dir / "unmarked.png", flat_frame(1, 1, 0, 0, 0, 1), OutputSettings{}, unmarked);
   CHECK_FALSE(read_frame_fingerprint(dir / "unmarked.png"));
 }
 
-TEST_CASE("image: non-finite values are counted and written as zero", "[image]") {
-  TempDir dir;
+TEST_CASE("image: non-finite values are counted and written as zero", "[unit][image]") {
+  TempFolder dir;
   const float inf = std::numeric_limits<float>::infinity();
   FrameBuffer buffer = flat_frame(2, 1, 0.5f, 0.5f, 0.5f, 1.0f);
   buffer.rgba[0] = std::nanf("");
@@ -393,8 +373,8 @@ TEST_CASE("image: non-finite values are counted and written as zero", "[image]")
   CHECK(read_integers(dir / "f.png", 8) == std::vector<unsigned>{0, 188, 0, 255});
 }
 
-TEST_CASE("image: AOVs are EXR channels in the same file", "[image]") {
-  TempDir dir;
+TEST_CASE("image: AOVs are EXR channels in the same file", "[unit][image]") {
+  TempFolder dir;
   FrameBuffer buffer = flat_frame(2, 1, 0.5f, 0.5f, 0.5f, 1.0f);
   buffer.depth = {12.345678f, std::numeric_limits<float>::infinity()};
   buffer.normal = {0.0f, 1.0f, 0.0f, 0.6f, 0.0f, 0.8f};
@@ -414,11 +394,11 @@ TEST_CASE("image: AOVs are EXR channels in the same file", "[image]") {
   CHECK(back.pixels[11 + 4] == std::numeric_limits<float>::infinity());
   CHECK(back.pixels[11 + 5] == Approx(0.6f).epsilon(1e-3));
   CHECK(back.pixels[8] == Approx(0.8f).epsilon(1e-3));
-  CHECK(names_in(dir.path()) == std::vector<std::string>{"f.exr"});
+  CHECK(names_in(dir.path) == std::vector<std::string>{"f.exr"});
 }
 
-TEST_CASE("image: AOVs of an LDR frame go to EXR files next to it", "[image]") {
-  TempDir dir;
+TEST_CASE("image: AOVs of an LDR frame go to EXR files next to it", "[unit][image]") {
+  TempFolder dir;
   FrameBuffer buffer = flat_frame(2, 1, 0.5f, 0.5f, 0.5f, 1.0f);
   buffer.depth = {3.5f, std::numeric_limits<float>::infinity()};
   buffer.normal = {0.0f, 0.0f, 1.0f, 1.0f, 0.0f, 0.0f};
@@ -445,21 +425,21 @@ TEST_CASE("image: AOVs of an LDR frame go to EXR files next to it", "[image]") {
   CHECK(read_back(file).spec.nchannels == 4);  // the PNG itself has only RGBA
 }
 
-TEST_CASE("image: writes are atomic and leave no temporaries", "[image]") {
-  TempDir dir;
+TEST_CASE("image: writes are atomic and leave no temporaries", "[unit][image]") {
+  TempFolder dir;
   const FrameBuffer buffer = flat_frame(4, 4, 0.5f, 0.5f, 0.5f, 1.0f);
 
   SECTION("missing parent directories are created; only the target remains") {
     const fs::path file = dir / "a" / "b" / "frame_0001.png";
     write_frame(file, buffer, OutputSettings{}, example_metadata());
-    CHECK(names_in(dir.path()) == std::vector<std::string>{"a", "a/b", "a/b/frame_0001.png"});
+    CHECK(names_in(dir.path) == std::vector<std::string>{"a", "a/b", "a/b/frame_0001.png"});
   }
   SECTION("an existing frame is replaced whole") {
     const fs::path file = dir / "frame_0001.png";
     write_frame(file, flat_frame(4, 4, 0, 0, 0, 1), no_tone_map(), example_metadata());
     write_frame(file, buffer, no_tone_map(), example_metadata());
     CHECK(read_integers(file, 8)[0] == 188);
-    CHECK(names_in(dir.path()) == std::vector<std::string>{"frame_0001.png"});
+    CHECK(names_in(dir.path) == std::vector<std::string>{"frame_0001.png"});
   }
   SECTION("a parent that is a file: OutputError naming the directory, nothing written") {
     { std::ofstream(dir / "blocker") << "x"; }
@@ -470,7 +450,7 @@ TEST_CASE("image: writes are atomic and leave no temporaries", "[image]") {
     } catch (const OutputError& error) {
       CHECK_THAT(error.what(), Catch::Contains((dir / "blocker" / "sub").string()));
     }
-    CHECK(names_in(dir.path()) == std::vector<std::string>{"blocker"});
+    CHECK(names_in(dir.path) == std::vector<std::string>{"blocker"});
   }
   SECTION("a target that cannot be replaced: OutputError naming it, the temporary deleted") {
     fs::create_directories(dir / "frame_0001.png" / "inside");  // a non-empty directory in the way
@@ -483,7 +463,7 @@ TEST_CASE("image: writes are atomic and leave no temporaries", "[image]") {
       CHECK_THAT(error.what(), Catch::StartsWith((dir / "frame_0001.png").string() + ": "));
     }
     // The AOV was renamed before the frame failed; no temporaries remain.
-    CHECK(names_in(dir.path()) ==
+    CHECK(names_in(dir.path) ==
           std::vector<std::string>{"frame_0001.depth.exr", "frame_0001.png", "frame_0001.png/inside"});
   }
   SECTION("a read-only directory: OutputError, nothing left") {
@@ -502,8 +482,8 @@ TEST_CASE("image: writes are atomic and leave no temporaries", "[image]") {
   }
 }
 
-TEST_CASE("image: bad extensions, bit depths and buffers are rejected before writing", "[image]") {
-  TempDir dir;
+TEST_CASE("image: bad extensions, bit depths and buffers are rejected before writing", "[unit][image]") {
+  TempFolder dir;
   const FrameBuffer buffer = flat_frame(2, 2, 0.5f, 0.5f, 0.5f, 1.0f);
   try {
     write_frame(dir / "new" / "frame.bmp", buffer, OutputSettings{}, example_metadata());
@@ -519,7 +499,7 @@ TEST_CASE("image: bad extensions, bit depths and buffers are rejected before wri
                     Catch::Contains("exr takes 16 (half) or 32 (float) bits, not 8"));
   CHECK_NOTHROW(validate_output_settings("x.TIFF", no_tone_map(16)));
   CHECK(frame_format("a/b.JPG") == FrameFormat::jpeg);
-  CHECK(names_in(dir.path()).empty());  // nothing created, not even the directory
+  CHECK(names_in(dir.path).empty());  // nothing created, not even the directory
 
   FrameBuffer short_buffer = buffer;
   short_buffer.rgba.pop_back();

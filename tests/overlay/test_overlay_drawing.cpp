@@ -89,7 +89,7 @@ std::vector<std::uint8_t> read_image(const fs::path& file, int& width, int& heig
 
 }  // namespace
 
-TEST_CASE("overlay: path pixels appear where the path projects and nowhere else") {
+TEST_CASE("overlay: path pixels appear where the path projects and nowhere else", "[unit]") {
   const FrameCamera camera = test_camera();
   const std::vector<glm::dvec2> path = projected_test_path(camera);
   const double width = 3.0, radius = width / 2.0;
@@ -149,7 +149,7 @@ TEST_CASE("overlay: path pixels appear where the path projects and nowhere else"
   }
 }
 
-TEST_CASE("overlay: a dashed stroke leaves gaps along the line, a single point draws a dot") {
+TEST_CASE("overlay: a dashed stroke leaves gaps along the line, a single point draws a dot", "[unit]") {
   Canvas canvas(80, 20);
   const Colour white(1.0f);
   draw_line(canvas, {5.0, 10.0}, {75.0, 10.0}, white, StrokeStyle{2.0, 6.0, 4.0});
@@ -169,7 +169,7 @@ TEST_CASE("overlay: a dashed stroke leaves gaps along the line, a single point d
   CHECK(dot.at(0, 0).a == 0.0f);
 }
 
-TEST_CASE("overlay: a translucent stroke is blended once, also where segments overlap") {
+TEST_CASE("overlay: a translucent stroke is blended once, also where segments overlap", "[unit]") {
   Canvas canvas(40, 40);
   const Colour half(1.0f, 1.0f, 1.0f, 0.5f);
   const std::vector<glm::dvec2> zigzag = {{5.0, 20.0}, {35.0, 20.0}, {5.0, 20.5}};  // doubles back over itself
@@ -177,7 +177,7 @@ TEST_CASE("overlay: a translucent stroke is blended once, also where segments ov
   CHECK(canvas.at(20, 20).a == Approx(0.5f));
 }
 
-TEST_CASE("overlay: labels draw inside their box with the DejaVu font") {
+TEST_CASE("overlay: labels draw inside their box with the DejaVu font", "[unit]") {
   REQUIRE(fs::exists(default_font()));
   Canvas canvas(200, 60);
   const TextBox box = draw_label(canvas, "K3  4.60 s", 16, {10.0, 10.0}, TextAnchor::top_left);
@@ -195,7 +195,7 @@ TEST_CASE("overlay: labels draw inside their box with the DejaVu font") {
   CHECK(bright > 20);
 }
 
-TEST_CASE("overlay: write_frame composites the overlay over the tone-mapped frame") {
+TEST_CASE("overlay: write_frame composites the overlay over the tone-mapped frame", "[unit]") {
   const fs::path dir = fs::temp_directory_path() / ("camanim-test-overlay-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   FrameBuffer frame;

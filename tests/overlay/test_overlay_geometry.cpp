@@ -50,7 +50,7 @@ Scene wall_scene(double x0, double x1, double y0, double y1, double z) {
 
 }  // namespace
 
-TEST_CASE("overlay: a known point projects to the expected pixel (perspective)") {
+TEST_CASE("overlay: a known point projects to the expected pixel (perspective)", "[render]") {
   // vfov 90 degrees: tan(45) = 1; 200x100 gives aspect 2.
   const FrameCamera camera = looking_down_minus_z({0.0, 0.0, 0.0}, 90.0, 200, 100);
   check_pixel(project_point(camera, {0.0, 0.0, -5.0}), {100.0, 50.0});
@@ -65,7 +65,7 @@ TEST_CASE("overlay: a known point projects to the expected pixel (perspective)")
   CHECK(glm::length(back->pixel - pixel) < 1e-9);
 }
 
-TEST_CASE("overlay: a known point projects to the expected pixel (orthographic overview)") {
+TEST_CASE("overlay: a known point projects to the expected pixel (orthographic overview)", "[render]") {
   // Framed points 20 x 10 units in x/z: the top view looks down -Y with +X right and -Z up,
   // half height max(5, 10 / aspect 2) = 5 with no margin.
   const std::vector<glm::dvec3> framed = {{-10.0, 0.0, -5.0}, {10.0, 0.0, 5.0}};
@@ -85,7 +85,7 @@ TEST_CASE("overlay: a known point projects to the expected pixel (orthographic o
   for (const glm::dvec3& p : framed) CHECK(glm::dot(p - top.origin, top.forward) > 0.0);
 }
 
-TEST_CASE("overlay: automatic overviews frame every point inside the image") {
+TEST_CASE("overlay: automatic overviews frame every point inside the image", "[render]") {
   const std::vector<glm::dvec3> framed = {{-3.0, 0.0, -18.0}, {4.0, 6.0, 16.0}, {0.5, 1.7, 2.0}};
   for (const OverviewViewInfo& info : kOverviewViews) {
     INFO(info.name);
@@ -101,7 +101,7 @@ TEST_CASE("overlay: automatic overviews frame every point inside the image") {
   }
 }
 
-TEST_CASE("overlay: points behind the camera are clipped, not wrapped") {
+TEST_CASE("overlay: points behind the camera are clipped, not wrapped", "[render]") {
   const FrameCamera camera = looking_down_minus_z({0.0, 0.0, 0.0}, 90.0, 200, 100);
   CHECK_FALSE(project_point(camera, {0.0, 0.0, 3.0}));
   CHECK_FALSE(project_segment(camera, {0.0, 0.0, 1.0}, {2.0, 1.0, 5.0}));  // wholly behind
@@ -133,7 +133,7 @@ TEST_CASE("overlay: points behind the camera are clipped, not wrapped") {
   CHECK(clip_to_near(ortho, {0.0, 0.0, 20.0}, {0.0, 0.0, 30.0}));
 }
 
-TEST_CASE("overlay: exactly the path samples behind a wall are classified hidden") {
+TEST_CASE("overlay: exactly the path samples behind a wall are classified hidden", "[render]") {
   // A 2 x 2 wall at z = 0 between the view (z = +10) and a row of samples at z = -5.
   const Scene scene = wall_scene(-1.0, 1.0, -1.0, 1.0, 0.0);
   const render::SceneGeometry geometry(scene);

@@ -1,1 +1,1 @@
-target_sources(camanim_tests PRIVATE test_path_file.cpp test_lint.cpp test_camera.cpp)
+target_sources(camanim_tests PRIVATE test_path_file.cpp)

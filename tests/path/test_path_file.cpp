@@ -37,7 +37,7 @@ void require_error(const std::string& text, const std::string& item, const std::
 
 }  // namespace
 
-TEST_CASE("path file: a valid file is read with defaults", "[path]") {
+TEST_CASE("path file: a valid file is read with defaults", "[unit][path]") {
   const CameraPath path = parse_path_text(path_text(), "ok.json");
   REQUIRE(path.fps == 10.0);
   REQUIRE(path.width == 1280);
@@ -51,7 +51,7 @@ TEST_CASE("path file: a valid file is read with defaults", "[path]") {
   REQUIRE(path.warnings.empty());
 }
 
-TEST_CASE("path file: all top-level options are read", "[path]") {
+TEST_CASE("path file: all top-level options are read", "[unit][path]") {
   const CameraPath path = parse_path_text(
       path_text(R"("resolution": [640, 360], "ends": "reflect", "timing": {"mode": "constant-speed", "ease_in": 0.5,
                  "ease_out": 0.25}, "vfov": 30, "rotation_tangents": "log-average", "aperture_radius": 0.01,
@@ -71,7 +71,7 @@ TEST_CASE("path file: all top-level options are read", "[path]") {
   REQUIRE(path.focus_distance == 4.0);
 }
 
-TEST_CASE("path file: rotation is [x, y, z, w] camera-to-world", "[path]") {
+TEST_CASE("path file: rotation is [x, y, z, w] camera-to-world", "[unit][path]") {
   // 90 degrees about +Y: the camera's -Z view turns to -X.
   const CameraPath path = parse_path_text(R"({"keyframes": [
       {"time": 0, "position": [0, 0, 0], "rotation": [0, 0.7071067811865476, 0, 0.7071067811865476]},
@@ -80,7 +80,7 @@ TEST_CASE("path file: rotation is [x, y, z, w] camera-to-world", "[path]") {
   REQUIRE(glm::length(forward - glm::dvec3(-1, 0, 0)) < 1e-12);
 }
 
-TEST_CASE("path file: look_at keys look at their target with +Y up and roll", "[path]") {
+TEST_CASE("path file: look_at keys look at their target with +Y up and roll", "[unit][path]") {
   const CameraPath path = parse_path_text(path_text("", R"(, "roll": 90)"), "ok.json");
   const Quat r0 = path.keyframes[0].key.rotation;
   REQUIRE(glm::length(camera_forward(r0) - glm::dvec3(0, 0, -1)) < 1e-12);
@@ -92,7 +92,7 @@ TEST_CASE("path file: look_at keys look at their target with +Y up and roll", "[
   REQUIRE(std::abs(camera_up(r1).y) < 1e-12);
 }
 
-TEST_CASE("path file: non-unit quaternions are normalised with a warning", "[path]") {
+TEST_CASE("path file: non-unit quaternions are normalised with a warning", "[unit][path]") {
   const CameraPath path = parse_path_text(R"({"keyframes": [
       {"time": 0, "position": [0, 0, 0], "rotation": [0, 0, 0, 2]},
       {"time": 1, "position": [1, 0, 0], "rotation": [0, 0, 0, 1]}]})", "w.json");
@@ -101,64 +101,64 @@ TEST_CASE("path file: non-unit quaternions are normalised with a warning", "[pat
   REQUIRE(path.keyframes[0].key.rotation.w == 1.0);
 }
 
-TEST_CASE("path file: invalid JSON names the line and column", "[path][errors]") {
+TEST_CASE("path file: invalid JSON names the line and column", "[unit][path][errors]") {
   require_error("{\"fps\": 10,\n \"keyframes\": [}", "", "invalid JSON");
   require_error("{\"fps\": 10,\n \"keyframes\": [}", "", "line 2");
 }
 
-TEST_CASE("path file: too few keyframes", "[path][errors]") {
+TEST_CASE("path file: too few keyframes", "[unit][path][errors]") {
   require_error(R"({"keyframes": [{"time": 0, "position": [0,0,0], "rotation": [0,0,0,1]}]})", "keyframes",
                 "at least 2 keyframes, got 1");
   require_error(path_text(R"("ends": "phantom",)"), "keyframes", "at least 4 keyframes, got 2");
 }
 
-TEST_CASE("path file: times must increase strictly", "[path][errors]") {
+TEST_CASE("path file: times must increase strictly", "[unit][path][errors]") {
   require_error(path_text("", "", R"(, {"time": 2, "position": [0,0,0], "look_at": [0,0,-1]})"), "keyframes[2].time",
                 "increase strictly");
   require_error(path_text("", "", R"(, {"time": 1, "position": [0,0,0], "look_at": [0,0,-1]})"), "keyframes[2].time",
                 "increase strictly");
 }
 
-TEST_CASE("path file: non-finite numbers", "[path][errors]") {
+TEST_CASE("path file: non-finite numbers", "[unit][path][errors]") {
   require_error(path_text("", R"(, "vfov": 1e999)"), "1e999", "finite");
   require_error(R"({"keyframes": [{"time": 0, "position": [0, -1e400, 0], "rotation": [0,0,0,1]},
                    {"time": 1, "position": [0,0,0], "rotation": [0,0,0,1]}]})",
                 "-1e400", "finite");
 }
 
-TEST_CASE("path file: zero quaternion", "[path][errors]") {
+TEST_CASE("path file: zero quaternion", "[unit][path][errors]") {
   require_error(R"({"keyframes": [{"time": 0, "position": [0,0,0], "rotation": [0,0,0,0]},
                    {"time": 1, "position": [0,0,0], "rotation": [0,0,0,1]}]})",
                 "keyframes[0].rotation", "zero quaternion");
 }
 
-TEST_CASE("path file: look_at equal to position", "[path][errors]") {
+TEST_CASE("path file: look_at equal to position", "[unit][path][errors]") {
   require_error(R"({"keyframes": [{"time": 0, "position": [1,2,3], "look_at": [1,2,3]},
                    {"time": 1, "position": [0,0,0], "rotation": [0,0,0,1]}]})",
                 "keyframes[0].look_at", "equals the position");
 }
 
-TEST_CASE("path file: up parallel to the view direction", "[path][errors]") {
+TEST_CASE("path file: up parallel to the view direction", "[unit][path][errors]") {
   require_error(R"({"keyframes": [{"time": 0, "position": [0,5,0], "look_at": [0,0,0]},
                    {"time": 1, "position": [0,0,1], "rotation": [0,0,0,1]}]})",
                 "keyframes[0].up", "parallel");
   require_error(path_text("", R"(, "up": [0, 0, 0])"), "keyframes[1].up", "zero vector");
 }
 
-TEST_CASE("path file: vfov outside (0, 180)", "[path][errors]") {
+TEST_CASE("path file: vfov outside (0, 180)", "[unit][path][errors]") {
   require_error(path_text("", R"(, "vfov": 180)"), "keyframes[1].vfov", "(0, 180)");
   require_error(path_text("", R"(, "vfov": 0)"), "keyframes[1].vfov", "(0, 180)");
   require_error(path_text("", R"(, "vfov": -20)"), "keyframes[1].vfov", "(0, 180)");
   require_error(path_text(R"("vfov": 200,)"), "vfov", "(0, 180)");
 }
 
-TEST_CASE("path file: unknown fields are reported with a suggestion", "[path][errors]") {
+TEST_CASE("path file: unknown fields are reported with a suggestion", "[unit][path][errors]") {
   require_error(path_text("", R"(, "positon": [1, 2, 3])"), "keyframes[1]", "unknown field 'positon' (did you mean 'position'?)");
   require_error(path_text(R"("endz": "clamp",)"), "", "unknown field 'endz' (did you mean 'ends'?)");
   require_error(path_text(R"("timing": {"mode": "keys", "easein": 1},)"), "timing", "unknown field 'easein'");
 }
 
-TEST_CASE("path file: wrong types", "[path][errors]") {
+TEST_CASE("path file: wrong types", "[unit][path][errors]") {
   require_error(path_text("", R"(, "vfov": "wide")"), "keyframes[1].vfov", "expected a number, got a string");
   require_error(path_text(R"("fps": [24],)"), "fps", "expected a number");
   require_error(R"({"keyframes": {"time": 0}})", "keyframes", "expected an array, got an object");
@@ -173,13 +173,20 @@ TEST_CASE("path file: wrong types", "[path][errors]") {
   require_error("[1, 2]", "", "expected an object, got an array");
 }
 
-TEST_CASE("path file: unknown enum values list the accepted ones", "[path][errors]") {
+TEST_CASE("path file: unknown enum values list the accepted ones", "[unit][path][errors]") {
   require_error(path_text(R"("ends": "bounce",)"), "ends", "expected one of: clamp, reflect, phantom, loop");
   require_error(path_text(R"("timing": "fast",)"), "timing", "expected one of: keys, constant-speed");
   require_error(path_text(R"("rotation_tangents": "tcb",)"), "rotation_tangents", "secant, log-average");
 }
 
-TEST_CASE("path file: missing and conflicting fields", "[path][errors]") {
+TEST_CASE("path file: the old rotation_tangents name 'seed' still loads, with a warning", "[unit]") {
+  const CameraPath path = parse_path_text(path_text(R"("rotation_tangents": "seed",)"), "old.json");
+  CHECK(path.track.rotation_tangents == RotationTangents::secant);
+  REQUIRE(path.warnings.size() == 1);
+  CHECK(path.warnings[0] == "old.json: rotation_tangents: 'seed' was renamed to 'secant'; the old name still works");
+}
+
+TEST_CASE("path file: missing and conflicting fields", "[unit][path][errors]") {
   require_error(R"({"fps": 24})", "keyframes", "missing");
   require_error(R"({"keyframes": [{"position": [0,0,0], "rotation": [0,0,0,1]}, {"time": 1, "position": [0,0,0], "rotation": [0,0,0,1]}]})",
                 "keyframes[0].time", "missing");
@@ -191,14 +198,14 @@ TEST_CASE("path file: missing and conflicting fields", "[path][errors]") {
                 "keyframes[0].roll", "only used with look_at");
 }
 
-TEST_CASE("path file: loop needs a period longer than the keys", "[path][errors]") {
+TEST_CASE("path file: loop needs a period longer than the keys", "[unit][path][errors]") {
   require_error(path_text(R"("ends": "loop",)"), "period", "missing");
   require_error(path_text(R"("ends": "loop", "period": 2,)"), "period", "longer than");
   require_error(path_text(R"("period": 5,)"), "period", "only used with ends 'loop'");
   REQUIRE(parse_path_text(path_text(R"("ends": "loop", "period": 5,)"), "ok.json").track.period == 5.0);
 }
 
-TEST_CASE("path file: timing options are checked against the shot", "[path][errors]") {
+TEST_CASE("path file: timing options are checked against the shot", "[unit][path][errors]") {
   require_error(path_text(R"("timing": {"mode": "keys", "ease_in": 1.5, "ease_out": 1},)"), "timing", "longer than the shot");
   require_error(path_text(R"("timing": {"mode": "keys", "ease_in": -1},)"), "timing.ease_in", ">= 0");
   require_error(R"({"timing": "constant-speed", "keyframes": [{"time": 0, "position": [1,1,1], "rotation": [0,0,0,1]},
@@ -206,13 +213,13 @@ TEST_CASE("path file: timing options are checked against the shot", "[path][erro
                 "timing", "non-zero length");
 }
 
-TEST_CASE("path file: bad fps, resolution and lens", "[path][errors]") {
+TEST_CASE("path file: bad fps, resolution and lens", "[unit][path][errors]") {
   require_error(path_text(R"("fps": 0,)"), "fps", "(0, 1000]");
   require_error(path_text(R"("resolution": [640.5, 360],)"), "resolution", "whole numbers");
   require_error(path_text(R"("resolution": [0, 360],)"), "resolution", "whole numbers");
   require_error(path_text(R"("aperture_radius": 0.1,)"), "focus_distance", "must be > 0");
 }
 
-TEST_CASE("path file: unreadable files are named", "[path][errors]") {
+TEST_CASE("path file: unreadable files are named", "[unit][path][errors]") {
   REQUIRE_THROWS_WITH(load_path_file("/nonexistent/dir/p.json"), Contains("/nonexistent/dir/p.json") && Contains("cannot open"));
 }

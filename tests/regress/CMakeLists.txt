@@ -1,6 +1,6 @@
 # Regression testing (issue 5): unit tests of compare/regress, and the project's
 # own reference suite (tests/reference/manifest.json) run through `camanim regress`.
-target_sources(camanim_tests PRIVATE test_compare.cpp test_regress.cpp)
+target_sources(camanim_tests PRIVATE test_block_test.cpp test_regress.cpp)
 
 # The reference suite: every frame must match its committed reference. On failure
 # the report shows new | reference | diff; regenerate on purpose with

@@ -10,23 +10,16 @@
 
 #include "camanim/base/errors.hpp"
 #include "camanim/regress/regress.hpp"
+#include "support/temp_folder.hpp"
 
 using namespace camanim;
+using camanim::testing::TempFolder;
 namespace fs = std::filesystem;
 
 namespace {
 
 const fs::path kSource = CAMANIM_SOURCE_DIR;
 
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name)
-      : path(fs::temp_directory_path() / ("camanim-test-regress-" + std::to_string(::getpid()) + "-" + name)) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 void write(const fs::path& file, const std::string& text) {
   fs::create_directories(file.parent_path());
@@ -90,8 +83,8 @@ RegressRun run(const fs::path& manifest, bool update, const fs::path& report = {
 
 }  // namespace
 
-TEST_CASE("regress: a missing reference fails and nothing is written without --update", "[regress]") {
-  TempDir dir("missing");
+TEST_CASE("regress: a missing reference fails and nothing is written without --update", "[render][regress]") {
+  TempFolder dir("missing");
   const fs::path manifest = write_manifest(dir.path, kSource / "paths/flythrough.json");
   const RegressRun result = run(manifest, false);
   CHECK(result.failures() == 4);  // three frames and the pose golden
@@ -103,8 +96,8 @@ TEST_CASE("regress: a missing reference fails and nothing is written without --u
   CHECK_FALSE(fs::exists(dir.path / "refs"));
 }
 
-TEST_CASE("regress: --update creates references, then an unchanged case passes", "[regress]") {
-  TempDir dir("pass");
+TEST_CASE("regress: --update creates references, then an unchanged case passes", "[render][regress]") {
+  TempFolder dir("pass");
   const fs::path manifest = write_manifest(dir.path, kSource / "paths/flythrough.json");
   const RegressRun created = run(manifest, true);
   CHECK(created.failures() == 0);
@@ -133,8 +126,8 @@ TEST_CASE("regress: --update creates references, then an unchanged case passes",
   CHECK(fs::exists(report / "small" / "frame_0100.diff.png"));
 }
 
-TEST_CASE("regress: a perturbed path fails its frames and poses and leaves references alone", "[regress]") {
-  TempDir dir("perturbed");
+TEST_CASE("regress: a perturbed path fails its frames and poses and leaves references alone", "[render][regress]") {
+  TempFolder dir("perturbed");
   const fs::path manifest = write_manifest(dir.path, kSource / "paths/flythrough.json");
   run(manifest, true);
   const auto files = snapshot(dir.path / "refs");
@@ -162,8 +155,8 @@ TEST_CASE("regress: a perturbed path fails its frames and poses and leaves refer
   CHECK_THAT(read(dir.path / "report/index.html"), Catch::Contains("small/frame_0100.diff.png"));
 }
 
-TEST_CASE("regress: --update writes only what it reports", "[regress]") {
-  TempDir dir("update");
+TEST_CASE("regress: --update writes only what it reports", "[render][regress]") {
+  TempFolder dir("update");
   const fs::path manifest = write_manifest(dir.path, kSource / "paths/flythrough.json");
   run(manifest, true);
   const auto before = snapshot(dir.path / "refs");
@@ -183,8 +176,8 @@ TEST_CASE("regress: --update writes only what it reports", "[regress]") {
     if (name != "frame_0000.png" && name != "frame_0100.png") CHECK(damaged.at(name) == bytes);
 }
 
-TEST_CASE("regress: a statistical case passes with another seed and catches a brighter scene", "[regress]") {
-  TempDir dir("statistical");
+TEST_CASE("regress: a statistical case passes with another seed and catches a brighter scene", "[render][regress]") {
+  TempFolder dir("statistical");
   const std::string statistical = R"(, "statistical": {"batches": 4, "reference_seed": 99}, "integrator": "preview", "spp": 8)";
   const fs::path manifest = write_manifest(dir.path, kSource / "paths/flythrough.json", statistical);
   const RegressRun created = run(manifest, true);
@@ -203,8 +196,8 @@ TEST_CASE("regress: a statistical case passes with another seed and catches a br
   CHECK(failed.failures() == 3);
 }
 
-TEST_CASE("regress: manifests are validated with located messages", "[regress]") {
-  TempDir dir("manifest");
+TEST_CASE("regress: manifests are validated with located messages", "[render][regress]") {
+  TempFolder dir("manifest");
   const fs::path manifest = write_manifest(dir.path, kSource / "paths/flythrough.json", R"(, "integrater": "path")");
   try {
     load_manifest(manifest);

@@ -39,7 +39,7 @@ glm::vec3 albedo_sampled(const GltfBsdf& bsdf, const glm::vec3& wo, int n = 2000
   return sum / static_cast<float>(n);
 }
 
-TEST_CASE("bsdf: reflects at most the energy it receives", "[bsdf]") {
+TEST_CASE("bsdf: reflects at most the energy it receives", "[unit][bsdf]") {
   for (float metallic : {0.0f, 0.5f, 1.0f})
     for (float roughness : {0.05f, 0.3f, 0.7f, 1.0f})
       for (float theta : {0.0f, 0.7f, 1.3f, 1.55f}) {
@@ -55,7 +55,7 @@ TEST_CASE("bsdf: reflects at most the energy it receives", "[bsdf]") {
       }
 }
 
-TEST_CASE("bsdf: a white dielectric reflects all the light it receives, at any angle", "[bsdf]") {
+TEST_CASE("bsdf: a white dielectric reflects all the light it receives, at any angle", "[unit][bsdf]") {
   // Albedo scaling gives exactly 1 for a white base (up to the tables' interpolation).
   for (float roughness : {0.05f, 0.5f, 1.0f})
     for (float theta : {0.0f, 0.8f, 1.4f}) {
@@ -67,7 +67,7 @@ TEST_CASE("bsdf: a white dielectric reflects all the light it receives, at any a
   REQUIRE(albedo_uniform(black, direction_from_angle(0.3f)).x < 0.06f);  // only the 4% specular layer
 }
 
-TEST_CASE("bsdf: f is reciprocal", "[bsdf]") {
+TEST_CASE("bsdf: f is reciprocal", "[unit][bsdf]") {
   std::mt19937 engine(41);
   std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
   for (int trial = 0; trial < 200; ++trial) {
@@ -82,7 +82,7 @@ TEST_CASE("bsdf: f is reciprocal", "[bsdf]") {
   }
 }
 
-TEST_CASE("bsdf: sampled directions follow pdf(), which integrates to one", "[bsdf]") {
+TEST_CASE("bsdf: sampled directions follow pdf(), which integrates to one", "[unit][bsdf]") {
   Pcg32 rng(7, 3);
   for (float roughness : {0.2f, 0.6f, 1.0f}) {
     for (float metallic : {0.0f, 1.0f}) {
@@ -122,7 +122,7 @@ TEST_CASE("bsdf: sampled directions follow pdf(), which integrates to one", "[bs
   }
 }
 
-TEST_CASE("sampling: filter offsets stay within the Blackman-Harris radius and are centred", "[sampling]") {
+TEST_CASE("sampling: filter offsets stay within the Blackman-Harris radius and are centred", "[unit][sampling]") {
   const FilterSampler filter;
   REQUIRE(filter.sample(0.0f) == Approx(-FilterSampler::kRadius));
   REQUIRE(filter.sample(0.5f) == Approx(0.0f).margin(1e-3));
@@ -132,7 +132,7 @@ TEST_CASE("sampling: filter offsets stay within the Blackman-Harris radius and a
   REQUIRE(std::abs(filter.sample(0.25f)) > 0.2f);
 }
 
-TEST_CASE("sampling: random streams depend only on seed, frame, pixel and sample", "[sampling]") {
+TEST_CASE("sampling: random streams depend only on seed, frame, pixel and sample", "[unit][sampling]") {
   Pcg32 a = sample_rng(1, 2, 3, 4, 5), b = sample_rng(1, 2, 3, 4, 5), c = sample_rng(1, 2, 3, 4, 6);
   const float first = a.next_float();
   REQUIRE(first == b.next_float());
@@ -140,7 +140,7 @@ TEST_CASE("sampling: random streams depend only on seed, frame, pixel and sample
   REQUIRE(sample_rng(1, 2, 3, 4, 5).next_float() != sample_rng(1, 2, 4, 3, 5).next_float());  // x and y not symmetric
 }
 
-TEST_CASE("bsdf: the per-point ShadingBsdf gives exactly GltfBsdf's values", "[bsdf]") {
+TEST_CASE("bsdf: the per-point ShadingBsdf gives exactly GltfBsdf's values", "[unit][bsdf]") {
   Pcg32 rng(3, 9);
   for (int trial = 0; trial < 500; ++trial) {
     const GltfBsdf bsdf{glm::vec3(rng.next_float(), rng.next_float(), rng.next_float()), rng.next_float(),
@@ -160,7 +160,7 @@ TEST_CASE("bsdf: the per-point ShadingBsdf gives exactly GltfBsdf's values", "[b
   }
 }
 
-TEST_CASE("sampling: Owen-scrambled Sobol points are stratified in every elementary interval", "[sampling]") {
+TEST_CASE("sampling: Owen-scrambled Sobol points are stratified in every elementary interval", "[unit][sampling]") {
   for (std::uint32_t seed : {1u, 77u, 123456u}) {
     std::vector<glm::vec2> points;
     for (std::uint32_t i = 0; i < 16; ++i) points.push_back(owen_sobol_2d(i, seed));
@@ -182,7 +182,7 @@ TEST_CASE("sampling: Owen-scrambled Sobol points are stratified in every element
   REQUIRE(owen_sobol_2d(3, 1) != owen_sobol_2d(3, 2));  // the seed scrambles
 }
 
-TEST_CASE("sampling: a sample stream is reproducible and stratified across a pixel's samples", "[sampling]") {
+TEST_CASE("sampling: a sample stream is reproducible and stratified across a pixel's samples", "[unit][sampling]") {
   const PixelScrambles scrambles(5, 2, 10, 20);
   SampleStream a(5, 2, 10, 20, 3, scrambles), b(5, 2, 10, 20, 3, scrambles);
   REQUIRE(a.next_2d() == b.next_2d());

@@ -37,7 +37,7 @@ double sphere_integral(F f, int n = 800) {
 
 }  // namespace
 
-TEST_CASE("environment: map sampling density integrates to one and matches the samples", "[environment]") {
+TEST_CASE("environment: map sampling density integrates to one and matches the samples", "[render][environment]") {
   EnvironmentSettings settings;
   settings.kind = EnvironmentKind::map;
   const Environment environment(settings, spot_map());
@@ -57,7 +57,7 @@ TEST_CASE("environment: map sampling density integrates to one and matches the s
   REQUIRE(estimate / n == Approx(quadrature).epsilon(0.01));
 }
 
-TEST_CASE("environment: the map's centre is towards -Z and its top is +Y", "[environment]") {
+TEST_CASE("environment: the map's centre is towards -Z and its top is +Y", "[render][environment]") {
   FloatImage map;
   map.width = 4;
   map.height = 2;
@@ -74,7 +74,7 @@ TEST_CASE("environment: the map's centre is towards -Z and its top is +Y", "[env
   REQUIRE(environment.radiance(glm::normalize(glm::vec3(-0.3f, 0.2f, -1.0f))) == glm::vec3(1, 0, 0));
 }
 
-TEST_CASE("environment: constant and sky need no light sampling; sky is brighter at the horizon than below", "[environment]") {
+TEST_CASE("environment: constant and sky need no light sampling; sky is brighter at the horizon than below", "[render][environment]") {
   EnvironmentSettings settings;
   settings.kind = EnvironmentKind::constant;
   settings.color = glm::vec3(0.5f);

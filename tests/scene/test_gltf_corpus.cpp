@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,14 +58,23 @@ Tally load_all(const fs::path& root, bool lenient) {
   return tally;
 }
 
+// The corpus folder `name`, or nullopt when it is missing outside CI. Under CI
+// (the CI environment variable set, as .ci/run does) a missing corpus fails:
+// a robustness check that silently skips is worse than none.
+std::optional<fs::path> corpus_folder(const std::string& name) {
+  const fs::path root = fs::path(CAMANIM_CORPUS_DIR) / name;
+  if (fs::is_directory(root)) return root;
+  if (std::getenv("CI") != nullptr) FAIL("corpus not found at " << root << " (configure with -DCAMANIM_CORPUS_DIR=...)");
+  WARN("corpus not found at " << root << "; test skipped (it fails under CI)");
+  return std::nullopt;
+}
+
 }  // namespace
 
-TEST_CASE("scene: every Khronos glTF-Validator corpus file loads or throws a one-line InputError") {
-  const fs::path root = fs::path(CAMANIM_SHARED_DIR) / "corpus" / "gltf" / "khronos-gltf-validator";
-  if (!fs::is_directory(root)) {
-    WARN("corpus not found at " << root << "; test skipped");
-    return;
-  }
+TEST_CASE("scene: every Khronos glTF-Validator corpus file loads or throws a one-line InputError", "[render][slow]") {
+  const auto found = corpus_folder("khronos-gltf-validator");
+  if (!found) return;
+  const fs::path& root = *found;
   const auto start = std::chrono::steady_clock::now();
   const Tally strict = load_all(root, false);
   const Tally lenient = load_all(root, true);
@@ -76,12 +87,10 @@ TEST_CASE("scene: every Khronos glTF-Validator corpus file loads or throws a one
   CHECK(seconds < 20.0);
 }
 
-TEST_CASE("scene: tinygltf bounds-checking models are refused cleanly, its regression GLB loads") {
-  const fs::path root = fs::path(CAMANIM_SHARED_DIR) / "corpus" / "gltf" / "tinygltf";
-  if (!fs::is_directory(root)) {
-    WARN("corpus not found at " << root << "; test skipped");
-    return;
-  }
+TEST_CASE("scene: tinygltf bounds-checking models are refused cleanly, its regression GLB loads", "[render]") {
+  const auto found = corpus_folder("tinygltf");
+  if (!found) return;
+  const fs::path& root = *found;
   const Tally tally = load_all(root, false);
   // four BoundsChecking files are broken; regression/zero-sized-bin-chunk-issue-440.glb is valid
   CHECK(tally.refused == 4);

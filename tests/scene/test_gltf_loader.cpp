@@ -54,7 +54,7 @@ glm::dvec3 apply(const glm::dmat4& world_from_object, const glm::dvec3& p) {
 
 }  // namespace
 
-TEST_CASE("scene: node TRS and matrix compose alike, a shared mesh is stored once") {
+TEST_CASE("scene: node TRS and matrix compose alike, a shared mesh is stored once", "[unit]") {
   const Scene scene = load_gltf(data_file("hierarchy.gltf"));
   REQUIRE(scene.meshes.size() == 1);
   REQUIRE(scene.instances.size() == 3);
@@ -76,7 +76,7 @@ TEST_CASE("scene: node TRS and matrix compose alike, a shared mesh is stored onc
   CHECK(scene.warnings.empty());
 }
 
-TEST_CASE("scene: triangle strips and fans become lists, other modes are skipped with one warning") {
+TEST_CASE("scene: triangle strips and fans become lists, other modes are skipped with one warning", "[unit]") {
   const Scene scene = load_gltf(data_file("topology.gltf"));
   REQUIRE(scene.meshes.size() == 1);
   REQUIRE(scene.meshes[0].primitives.size() == 2);
@@ -92,7 +92,7 @@ TEST_CASE("scene: triangle strips and fans become lists, other modes are skipped
   for (const glm::vec3& n : scene.meshes[0].primitives[1].normals) check_vec(glm::dvec3(n), {0, 0, 1});
 }
 
-TEST_CASE("scene: sparse accessors, normalized integer attributes and byteStride") {
+TEST_CASE("scene: sparse accessors, normalized integer attributes and byteStride", "[unit]") {
   const Scene scene = load_gltf(data_file("attributes.gltf"));
   REQUIRE(scene.meshes.size() == 1);
   const auto& primitive = scene.meshes[0].primitives.at(0);
@@ -119,7 +119,7 @@ TEST_CASE("scene: sparse accessors, normalized integer attributes and byteStride
   CHECK(primitive.indices == std::vector<std::uint32_t>{0, 1, 2});
 }
 
-TEST_CASE("scene: missing normals are computed area-weighted; negative scale marks the instance mirrored") {
+TEST_CASE("scene: missing normals are computed area-weighted; negative scale marks the instance mirrored", "[unit]") {
   const Scene scene = load_gltf(data_file("normals.gltf"));
   REQUIRE(scene.meshes.size() == 1);
   const auto& normals = scene.meshes[0].primitives.at(0).normals;
@@ -138,7 +138,7 @@ TEST_CASE("scene: missing normals are computed area-weighted; negative scale mar
   check_vec(scene.world_bounds.upper, {2, 1, 3});
 }
 
-TEST_CASE("scene: materials, samplers, texture transform, lights and cameras") {
+TEST_CASE("scene: materials, samplers, texture transform, lights and cameras", "[unit]") {
   const Scene scene = load_gltf(data_file("features.gltf"));
   INFO(scene.warnings.size() << " warnings");
   CHECK(scene.warnings.empty());
@@ -220,7 +220,7 @@ TEST_CASE("scene: materials, samplers, texture transform, lights and cameras") {
   CHECK(ortho.zfar == 10.0);
 }
 
-TEST_CASE("scene: a missing texture is an error, or a warning with --lenient") {
+TEST_CASE("scene: a missing texture is an error, or a warning with --lenient", "[unit]") {
   const std::string message = load_error(data_file("missing_texture.gltf"));
   CHECK_THAT(message, Contains("images[0]"));
   CHECK_THAT(message, Contains("does-not-exist.png"));
@@ -235,7 +235,7 @@ TEST_CASE("scene: a missing texture is an error, or a warning with --lenient") {
   CHECK_THAT(scene.warnings[0], Contains("images[0]") && Contains("texture dropped"));
 }
 
-TEST_CASE("scene: invalid input throws InputError naming the file, the item and the problem") {
+TEST_CASE("scene: invalid input throws InputError naming the file, the item and the problem", "[unit]") {
   CHECK_THAT(load_error(data_file("index_out_of_range.gltf")),
              Contains("meshes[0].primitives[0].indices") && Contains("index 7") && Contains("3 vertices"));
   CHECK_THAT(load_error(data_file("accessor_overrun.gltf")), Contains("accessors[0]") && Contains("bufferViews[0]"));
@@ -257,7 +257,7 @@ TEST_CASE("scene: invalid input throws InputError naming the file, the item and 
 // meshes (every one is used), instanced = the same over the 67 mesh nodes
 // reachable from scenes[0], bounds = float positions through node matrices
 // composed in double.
-TEST_CASE("scene: 2CylinderEngine.glb triangle count and bounds") {
+TEST_CASE("scene: 2CylinderEngine.glb triangle count and bounds", "[unit]") {
   if (!have_assimp_models()) return;
   const Scene scene = load_gltf(kAssimpModels / "2CylinderEngine-glTF-Binary/2CylinderEngine.glb");
   CHECK(scene.meshes.size() == 29);
@@ -272,7 +272,7 @@ TEST_CASE("scene: 2CylinderEngine.glb triangle count and bounds") {
 
 // Texels of CesiumLogoFlat.png (211 x 211, 8-bit palette) read independently of
 // OIIO by tests/scene/data/png_texel.py (python3, zlib/struct only).
-TEST_CASE("scene: BoxTextured in its .gltf, embedded and .glb forms") {
+TEST_CASE("scene: BoxTextured in its .gltf, embedded and .glb forms", "[unit]") {
   if (!have_assimp_models()) return;
   for (const char* file : {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Embedded/BoxTextured.gltf",
                            "BoxTextured-glTF-Binary/BoxTextured.glb"}) {
@@ -303,7 +303,7 @@ TEST_CASE("scene: BoxTextured in its .gltf, embedded and .glb forms") {
   }
 }
 
-TEST_CASE("scene: assimp cameras and textureTransform models") {
+TEST_CASE("scene: assimp cameras and textureTransform models", "[unit]") {
   if (!have_assimp_models()) return;
   const Scene cameras = load_gltf(kAssimpModels / "cameras/Cameras.gltf");
   REQUIRE(cameras.cameras.size() == 2);
@@ -323,7 +323,7 @@ TEST_CASE("scene: assimp cameras and textureTransform models") {
   CHECK(rotation.transform->scale == glm::vec2(1.0f));
 }
 
-TEST_CASE("scene: broken assimp models are refused with one-line errors") {
+TEST_CASE("scene: broken assimp models are refused with one-line errors", "[unit]") {
   if (!have_assimp_models()) return;
   CHECK_THAT(load_error(kAssimpModels / "RecursiveNodes/RecursiveNodes.gltf"), Contains("cycle"));
   CHECK_THAT(load_error(kAssimpModels / "IndexOutOfRange/IndexOutOfRange.gltf"), Contains("out of range"));

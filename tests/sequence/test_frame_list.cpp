@@ -19,7 +19,7 @@ std::vector<int> iota(int first, int last, int step = 1) {
 
 }  // namespace
 
-TEST_CASE("frames: empty text and 'all' select every frame", "[frames]") {
+TEST_CASE("frames: empty text and 'all' select every frame", "[unit][frames]") {
   CHECK(parse_frame_list("", 5) == iota(0, 4));
   CHECK(parse_frame_list("   ", 5) == iota(0, 4));
   CHECK(parse_frame_list("all", 3) == iota(0, 2));
@@ -27,7 +27,7 @@ TEST_CASE("frames: empty text and 'all' select every frame", "[frames]") {
   CHECK(parse_frame_list("all", 0).empty());
 }
 
-TEST_CASE("frames: single frames, ranges and steps", "[frames]") {
+TEST_CASE("frames: single frames, ranges and steps", "[unit][frames]") {
   CHECK(parse_frame_list("7", 240) == std::vector<int>{7});
   CHECK(parse_frame_list("0", 1) == std::vector<int>{0});
   CHECK(parse_frame_list("3-6", 240) == iota(3, 6));
@@ -42,13 +42,13 @@ TEST_CASE("frames: single frames, ranges and steps", "[frames]") {
   CHECK(parse_frame_list("1-100,120,200-230:5", 240) == expected);
 }
 
-TEST_CASE("frames: spaces allowed, result sorted and unique", "[frames]") {
+TEST_CASE("frames: spaces allowed, result sorted and unique", "[unit][frames]") {
   CHECK(parse_frame_list(" 10 , 2 - 4 : 2 ,3, 10 ", 20) == std::vector<int>{2, 3, 4, 10});
   CHECK(parse_frame_list("9,1-3,2", 20) == std::vector<int>{1, 2, 3, 9});
   CHECK(parse_frame_list("+4", 20) == std::vector<int>{4});
 }
 
-TEST_CASE("frames: malformed lists are InputErrors quoting the item", "[frames]") {
+TEST_CASE("frames: malformed lists are InputErrors quoting the item", "[unit][frames]") {
   using Catch::Contains;
   CHECK_THROWS_WITH(parse_frame_list("300-200", 400), "--frames: '300-200': range end before start");
   CHECK_THROWS_WITH(parse_frame_list("500", 240), "--frames: frame 500 is beyond the shot's last frame 239");
@@ -73,7 +73,7 @@ TEST_CASE("frames: malformed lists are InputErrors quoting the item", "[frames]"
   CHECK_THROWS_AS(parse_frame_list("0-1:1:1", 240), InputError);
 }
 
-TEST_CASE("frames: output patterns with #### and %0Nd", "[frames]") {
+TEST_CASE("frames: output patterns with #### and %0Nd", "[unit][frames]") {
   CHECK(frame_output_path("frame_####.png", 7) == "frame_0007.png");
   CHECK(frame_output_path("out/frame_####.png", 11) == "out/frame_0011.png");
   CHECK(frame_output_path("f#.png", 42) == "f42.png");  // wider than the padding: printed in full
@@ -86,7 +86,7 @@ TEST_CASE("frames: output patterns with #### and %0Nd", "[frames]") {
   CHECK_NOTHROW(validate_frame_pattern("shot/####.jpg"));
 }
 
-TEST_CASE("frames: patterns need exactly one supported placeholder", "[frames]") {
+TEST_CASE("frames: patterns need exactly one supported placeholder", "[unit][frames]") {
   CHECK_THROWS_WITH(frame_output_path("x.png", 1), "-o: pattern 'x.png' has no frame placeholder (#### or %04d)");
   CHECK_THROWS_WITH(frame_output_path("100%%.png", 1), Catch::Contains("has no frame placeholder"));
   CHECK_THROWS_WITH(frame_output_path("##_##.png", 1),

@@ -19,7 +19,7 @@ struct FakeClock {
 
 }  // namespace
 
-TEST_CASE("progress: durations print as m:ss or h:mm:ss", "[progress]") {
+TEST_CASE("progress: durations print as m:ss or h:mm:ss", "[unit][progress]") {
   CHECK(ProgressReporter::format_duration(0) == "0:00");
   CHECK(ProgressReporter::format_duration(42.9) == "0:42");
   CHECK(ProgressReporter::format_duration(800) == "13:20");
@@ -28,7 +28,7 @@ TEST_CASE("progress: durations print as m:ss or h:mm:ss", "[progress]") {
   CHECK(ProgressReporter::format_duration(-5) == "0:00");
 }
 
-TEST_CASE("progress: one plain line per frame when not a terminal", "[progress]") {
+TEST_CASE("progress: one plain line per frame when not a terminal", "[unit][progress]") {
   FakeClock time;
   std::ostringstream out;
   ProgressReporter progress(240, out, false, time.clock());
@@ -42,7 +42,7 @@ TEST_CASE("progress: one plain line per frame when not a terminal", "[progress]"
   CHECK_THAT(out.str(), Catch::EndsWith("frame 13/240 (frame 0250)  0.5 Mrays/s  elapsed 0:46  left 13:23\n"));
 }
 
-TEST_CASE("progress: a terminal gets one line rewritten with \\r", "[progress]") {
+TEST_CASE("progress: a terminal gets one line rewritten with \\r", "[unit][progress]") {
   FakeClock time;
   std::ostringstream out;
   ProgressReporter progress(3, out, true, time.clock());
@@ -63,7 +63,7 @@ TEST_CASE("progress: a terminal gets one line rewritten with \\r", "[progress]")
   CHECK(out.str() == "\n3 frames in 0:21 (7.00 s/frame, 1.2 Mrays/s)\n");
 }
 
-TEST_CASE("progress: a shorter line blanks the rest of the previous one", "[progress]") {
+TEST_CASE("progress: a shorter line blanks the rest of the previous one", "[unit][progress]") {
   FakeClock time;
   std::ostringstream out;
   ProgressReporter progress(2, out, true, time.clock());
@@ -78,7 +78,7 @@ TEST_CASE("progress: a shorter line blanks the rest of the previous one", "[prog
   CHECK_THAT(second, Catch::EndsWith("left 0:00" + std::string(6, ' ')));
 }
 
-TEST_CASE("progress: summary without a terminal and with no frames", "[progress]") {
+TEST_CASE("progress: summary without a terminal and with no frames", "[unit][progress]") {
   FakeClock time;
   std::ostringstream out;
   {
@@ -95,7 +95,7 @@ TEST_CASE("progress: summary without a terminal and with no frames", "[progress]
   CHECK(empty.str() == "0 frames in 0:00 (0.00 s/frame, 0.0 Mrays/s)\n");
 }
 
-TEST_CASE("progress: the default clock is a real one", "[progress]") {
+TEST_CASE("progress: the default clock is a real one", "[unit][progress]") {
   std::ostringstream out;
   ProgressReporter progress(1, out, false);
   progress.frame_done(0, 0, 0.0, 0.0);

@@ -129,6 +129,14 @@ glm::dvec3 JsonObject::vec3(std::string_view field) const {
   return {v[0], v[1], v[2]};
 }
 
+std::array<int, 2> JsonObject::image_size(std::string_view field, int max_extent) const {
+  const auto size = numbers<2>(field);
+  for (const double extent : size)
+    if (!(extent >= 1.0 && extent <= max_extent && extent == std::floor(extent)))
+      fail(field, "expected [width, height] as whole numbers in 1.." + std::to_string(max_extent));
+  return {static_cast<int>(size[0]), static_cast<int>(size[1])};
+}
+
 double JsonObject::number_or(std::string_view field, double fallback, double low, double high) const {
   if (!has(field)) return fallback;
   const double x = number(field);

@@ -63,6 +63,8 @@ class JsonObject {
     return out;
   }
   glm::dvec3 vec3(std::string_view field) const;
+  // [width, height]: two whole numbers in [1, max_extent].
+  std::array<int, 2> image_size(std::string_view field, int max_extent) const;
 
   // Optional fields with a fallback; numbers must lie in [low, high].
   double number_or(std::string_view field, double fallback, double low = -std::numeric_limits<double>::max(),

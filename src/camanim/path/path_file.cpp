@@ -145,12 +145,9 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
   path.fps = reader.number_or("fps", path.fps);
   if (!(path.fps > 0.0 && path.fps <= 1000.0)) reader.fail("fps", "must be in (0, 1000], got " + format_double(path.fps));
   if (reader.has("resolution")) {
-    const auto size = reader.numbers<2>("resolution");
-    for (const double extent : size)
-      if (!(extent >= 1.0 && extent <= 65536.0 && extent == std::floor(extent)))
-        reader.fail("resolution", "expected [width, height] as whole numbers in 1..65536");
-    path.width = static_cast<int>(size[0]);
-    path.height = static_cast<int>(size[1]);
+    const auto [width, height] = reader.image_size("resolution", 65536);
+    path.width = width;
+    path.height = height;
   }
   if (reader.has("ends")) path.track.ends = parse_choice(reader, "ends", kEndConditions, parse_end_condition);
   if (reader.has("rotation_tangents")) {

@@ -1,7 +1,6 @@
 #include "camanim/regress/manifest.hpp"
 
 #include <array>
-#include <cmath>
 #include <set>
 #include <string_view>
 
@@ -91,12 +90,9 @@ void read_shot(const JsonObject& r, const fs::path& base, ShotSpec& shot) {
   shot.frames = r.string_or("frames", defaults.frames);
   shot.frames_source = r.file() + ": " + r.item("frames");
   if (r.has("resolution")) {
-    const auto size = r.numbers<2>("resolution");
-    for (const double extent : size)
-      if (!(extent >= 1.0 && extent <= 16384.0 && extent == std::floor(extent)))
-        r.fail("resolution", "must be [width, height] in pixels, 1 to 16384");
-    shot.width = static_cast<int>(size[0]);
-    shot.height = static_cast<int>(size[1]);
+    const auto [width, height] = r.image_size("resolution", 16384);
+    shot.width = width;
+    shot.height = height;
   }
   shot.resolution_source = r.file() + ": " + r.item("resolution");
   settings.integrator = read_choice(r, "integrator", kIntegrators, parse_integrator, defaults.settings.integrator);

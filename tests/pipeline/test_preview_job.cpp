@@ -13,32 +13,14 @@
 #include "camanim/base/errors.hpp"
 #include "camanim/overlay/path_plot.hpp"
 #include "camanim/pipeline/preview_job.hpp"
+#include "support/temp_folder.hpp"
 
 using namespace camanim;
+using camanim::testing::TempFolder;
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
 
 namespace {
-
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() / ("camanim-test-preview-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
 
 PreviewJob small_job(const fs::path& out) {
   PreviewJob job;
@@ -60,8 +42,8 @@ fs::path write_text(const fs::path& file, const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("overlay: preview writes the overviews, frame overlays and contact sheet it documents") {
-  TempDir dir;
+TEST_CASE("overlay: preview writes the overviews, frame overlays and contact sheet it documents", "[slow][render]") {
+  TempFolder dir;
   PreviewJob job = small_job(dir / "out");
   job.frames = "0,100";
   std::ostringstream log;
@@ -82,8 +64,8 @@ TEST_CASE("overlay: preview writes the overviews, frame overlays and contact she
   CHECK(run_preview_job(job, log).files.size() == 1);
 }
 
-TEST_CASE("overlay: preview warns when the path is entirely outside the view") {
-  TempDir dir;
+TEST_CASE("overlay: preview warns when the path is entirely outside the view", "[render]") {
+  TempFolder dir;
   PreviewJob job = small_job(dir / "out");
   job.contact_sheet = false;
   job.from_look_at = std::pair{glm::dvec3(0.0, 2.0, 30.0), glm::dvec3(0.0, 2.0, 60.0)};  // looking away from the colonnade
@@ -95,8 +77,8 @@ TEST_CASE("overlay: preview warns when the path is entirely outside the view") {
   CHECK(fs::exists(dir / "out" / "overview_camera.png"));
 }
 
-TEST_CASE("overlay: a path that never moves is drawn as one point, with a warning") {
-  TempDir dir;
+TEST_CASE("overlay: a path that never moves is drawn as one point, with a warning", "[slow][render]") {
+  TempFolder dir;
   const fs::path path_file = write_text(dir / "still.json", R"({"keyframes": [
       {"time": 0, "position": [0, 1.7, 10], "look_at": [0, 1.5, 0]},
       {"time": 2, "position": [0, 1.7, 10], "look_at": [2, 1.5, 0]}]})");
@@ -118,8 +100,8 @@ TEST_CASE("overlay: a path that never moves is drawn as one point, with a warnin
   CHECK(plot.keys[1].shot_time == Approx(2.0));
 }
 
-TEST_CASE("overlay: preview reports outputs it cannot write and bad options") {
-  TempDir dir;
+TEST_CASE("overlay: preview reports outputs it cannot write and bad options", "[render]") {
+  TempFolder dir;
   std::ostringstream log;
   SECTION("an output directory below a regular file is an OutputError, before rendering") {
     write_text(dir / "blocker", "not a directory");
@@ -144,7 +126,7 @@ TEST_CASE("overlay: preview reports outputs it cannot write and bad options") {
   }
 }
 
-TEST_CASE("overlay: keys are placed at the shot time the camera passes them") {
+TEST_CASE("overlay: keys are placed at the shot time the camera passes them", "[render]") {
   // Constant-speed timing moves key passes away from the keys' own times.
   const CameraPath path = load_path_file(fs::path(CAMANIM_SOURCE_DIR) / "paths" / "flythrough.json");
   const Shot shot(path);

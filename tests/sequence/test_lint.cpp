@@ -20,7 +20,7 @@ bool has_finding(const std::vector<LintFinding>& findings, const std::string& it
 
 }  // namespace
 
-TEST_CASE("lint: a smooth orbit has no findings", "[lint]") {
+TEST_CASE("lint: a smooth orbit has no findings", "[unit][lint]") {
   const auto findings = lint_text(R"({"ends": "loop", "period": 8, "keyframes": [
       {"time": 0, "position": [5, 1, 0], "look_at": [0, 0, 0]},
       {"time": 2, "position": [0, 1, 5], "look_at": [0, 0, 0]},
@@ -30,7 +30,7 @@ TEST_CASE("lint: a smooth orbit has no findings", "[lint]") {
   REQUIRE(findings.empty());
 }
 
-TEST_CASE("lint: consecutive keys more than 120 degrees apart", "[lint]") {
+TEST_CASE("lint: consecutive keys more than 120 degrees apart", "[unit][lint]") {
   const auto findings = lint_text(R"({"keyframes": [
       {"time": 0, "position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
       {"time": 2, "position": [1, 0, 0], "rotation": [0, 0.8660254037844386, 0, 0.5]},
@@ -42,7 +42,7 @@ TEST_CASE("lint: consecutive keys more than 120 degrees apart", "[lint]") {
   REQUIRE(has_finding(sharper, "keyframes[0]->keyframes[1]", "turns 130.0 degrees"));
 }
 
-TEST_CASE("lint: look-at up within 5 degrees of the view direction", "[lint]") {
+TEST_CASE("lint: look-at up within 5 degrees of the view direction", "[unit][lint]") {
   const auto findings = lint_text(R"({"keyframes": [
       {"time": 0, "position": [0, 10, 0.5], "look_at": [0, 0, 0]},
       {"time": 2, "position": [5, 1, 5], "look_at": [0, 0, 0]}]})");
@@ -50,7 +50,7 @@ TEST_CASE("lint: look-at up within 5 degrees of the view direction", "[lint]") {
   REQUIRE_FALSE(has_finding(findings, "keyframes[1].up", "degrees"));
 }
 
-TEST_CASE("lint: speed spikes name the segment", "[lint]") {
+TEST_CASE("lint: speed spikes name the segment", "[unit][lint]") {
   // Five metres in a tenth of a second between slow segments.
   const auto findings = lint_text(R"({"keyframes": [
       {"time": 0, "position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
@@ -60,7 +60,7 @@ TEST_CASE("lint: speed spikes name the segment", "[lint]") {
   REQUIRE(has_finding(findings, "keyframes[1]->keyframes[2]", "speed spikes"));
 }
 
-TEST_CASE("lint: angular speed spikes", "[lint]") {
+TEST_CASE("lint: angular speed spikes", "[unit][lint]") {
   const auto findings = lint_text(R"({"keyframes": [
       {"time": 0, "position": [0, 0, 0], "rotation": [0, 0, 0, 1]},
       {"time": 4, "position": [1, 0, 0], "rotation": [0, 0, 0, 1]},
@@ -69,7 +69,7 @@ TEST_CASE("lint: angular speed spikes", "[lint]") {
   REQUIRE(has_finding(findings, "keyframes[1]->keyframes[2]", "angular speed spikes"));
 }
 
-TEST_CASE("lint: overshoot beyond the keys' bounding box", "[lint]") {
+TEST_CASE("lint: overshoot beyond the keys' bounding box", "[unit][lint]") {
   // A slow hairpin: Catmull-Rom swings well past the box around the turn.
   const auto findings = lint_text(R"({"ends": "reflect", "keyframes": [
       {"time": 0, "position": [0, 0, 0], "rotation": [0, 0, 0, 1]},

@@ -18,7 +18,7 @@ CameraPose test_pose() {
 
 }  // namespace
 
-TEST_CASE("camera: pixel -> ray -> projection returns the same pixel (perspective)", "[camera]") {
+TEST_CASE("camera: pixel -> ray -> projection returns the same pixel (perspective)", "[unit][camera]") {
   const FrameCamera camera = make_frame_camera(test_pose(), 640, 360);
   for (double x : {0.0, 0.5, 100.25, 320.0, 639.5, 640.0}) {
     for (double y : {0.0, 0.5, 180.0, 359.75}) {
@@ -32,7 +32,7 @@ TEST_CASE("camera: pixel -> ray -> projection returns the same pixel (perspectiv
   }
 }
 
-TEST_CASE("camera: pixel -> ray -> projection returns the same pixel (orthographic)", "[camera]") {
+TEST_CASE("camera: pixel -> ray -> projection returns the same pixel (orthographic)", "[unit][camera]") {
   const CameraPose pose = test_pose();
   const FrameCamera camera = make_orthographic_camera(pose.position, pose.rotation, 4.0, 300, 200);
   for (double x : {0.0, 37.5, 299.0}) {
@@ -47,7 +47,7 @@ TEST_CASE("camera: pixel -> ray -> projection returns the same pixel (orthograph
   }
 }
 
-TEST_CASE("camera: the centre pixel looks forward and the vfov spans the height", "[camera]") {
+TEST_CASE("camera: the centre pixel looks forward and the vfov spans the height", "[unit][camera]") {
   CameraPose pose;
   pose.vfov_degrees = 90.0;
   const FrameCamera camera = make_frame_camera(pose, 200, 100);
@@ -60,7 +60,7 @@ TEST_CASE("camera: the centre pixel looks forward and the vfov spans the height"
   REQUIRE(glm::degrees(std::atan2(right.x, -right.z)) == Approx(glm::degrees(std::atan(2.0))));
 }
 
-TEST_CASE("camera: points behind the camera are clipped, not wrapped", "[camera]") {
+TEST_CASE("camera: points behind the camera are clipped, not wrapped", "[unit][camera]") {
   const FrameCamera camera = make_frame_camera(test_pose(), 640, 360);
   REQUIRE_FALSE(project_point(camera, camera.origin - 3.0 * camera.forward).has_value());
   REQUIRE_FALSE(project_point(camera, camera.origin + camera.right).has_value());

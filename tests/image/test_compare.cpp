@@ -1,5 +1,5 @@
 // Image comparison: idiff semantics, metrics checked against independent
-// computations, SSIM against a direct (non-separable) implementation, block test.
+// computations, SSIM against a direct (non-separable) implementation, diff images.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -10,35 +10,15 @@
 #include "camanim/base/errors.hpp"
 #include "camanim/image/compare.hpp"
 #include "camanim/image/frame_output.hpp"
-#include "camanim/regress/block_test.hpp"
+#include "support/lcg.hpp"
+#include "support/temp_folder.hpp"
 
 using namespace camanim;
+using camanim::testing::Lcg;
+using camanim::testing::TempFolder;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name)
-      : path(fs::temp_directory_path() / ("camanim-test-compare-" + std::to_string(::getpid()) + "-" + name)) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
-
-// A small deterministic generator (no <random> distributions: they differ between libraries).
-struct Lcg {
-  std::uint64_t state;
-  double next() {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
-  }
-  double gaussian() {
-    const double u = std::max(next(), 1e-300), v = next();
-    return std::sqrt(-2.0 * std::log(u)) * std::cos(6.283185307179586 * v);
-  }
-};
 
 double srgb_decode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 
@@ -115,8 +95,8 @@ double direct_ssim(const LinearImage& a, const LinearImage& b) {
 
 }  // namespace
 
-TEST_CASE("compare: identical images pass", "[compare]") {
-  TempDir dir("identical");
+TEST_CASE("compare: identical images pass", "[unit][compare]") {
+  TempFolder dir("identical");
   const fs::path file = write_png(dir.path / "a.png", frame_from_codes(32, 24, pattern));
   const LinearImage a = read_linear_image(file), b = read_linear_image(file);
   CHECK(a.display_encoded);
@@ -129,8 +109,8 @@ TEST_CASE("compare: identical images pass", "[compare]") {
   CHECK(r.ssim == 1.0);
 }
 
-TEST_CASE("compare: sRGB files are decoded to linear values first", "[compare]") {
-  TempDir dir("decode");
+TEST_CASE("compare: sRGB files are decoded to linear values first", "[unit][compare]") {
+  TempFolder dir("decode");
   const fs::path file = write_png(dir.path / "a.png", frame_from_codes(4, 4, [](int, int, int) { return 188; }));
   const LinearImage image = read_linear_image(file);
   REQUIRE(image.channels == 3);
@@ -138,8 +118,8 @@ TEST_CASE("compare: sRGB files are decoded to linear values first", "[compare]")
   CHECK(image.pixels[0] == Approx(0.5).margin(0.003));  // docs/output.md: linear 0.5 is code 188
 }
 
-TEST_CASE("compare: a change of 1/255 in one pixel passes by default and fails with --fail 0", "[compare]") {
-  TempDir dir("one_step");
+TEST_CASE("compare: a change of 1/255 in one pixel passes by default and fails with --fail 0", "[unit][compare]") {
+  TempFolder dir("one_step");
   const auto base = [](int x, int y, int c) { return (x == 5 && y == 3 && c == 1) ? 250 : pattern(x, y, c); };
   const auto bumped = [](int x, int y, int c) { return (x == 5 && y == 3 && c == 1) ? 251 : pattern(x, y, c); };
   const LinearImage a = read_linear_image(write_png(dir.path / "a.png", frame_from_codes(32, 24, base)));
@@ -168,8 +148,8 @@ TEST_CASE("compare: a change of 1/255 in one pixel passes by default and fails w
   CHECK(compare_images(a, b, strict).verdict == CompareVerdict::fail);
 }
 
-TEST_CASE("compare: a shifted image fails", "[compare]") {
-  TempDir dir("shifted");
+TEST_CASE("compare: a shifted image fails", "[unit][compare]") {
+  TempFolder dir("shifted");
   const LinearImage a = read_linear_image(write_png(dir.path / "a.png", frame_from_codes(40, 30, pattern)));
   const LinearImage b = read_linear_image(write_png(
       dir.path / "b.png", frame_from_codes(40, 30, [](int x, int y, int c) { return pattern(x + 1, y, c); })));
@@ -185,14 +165,14 @@ TEST_CASE("compare: a shifted image fails", "[compare]") {
   CHECK_THAT(by_ssim.reason, Catch::Contains("SSIM"));
 }
 
-TEST_CASE("compare: size and channel mismatches are input errors", "[compare]") {
+TEST_CASE("compare: size and channel mismatches are input errors", "[unit][compare]") {
   const LinearImage a = random_image(8, 8, 3, 1), b = random_image(8, 9, 3, 2), c = random_image(8, 8, 4, 3);
   CHECK_THROWS_AS(compare_images(a, b, CompareThresholds{}), InputError);
   CHECK_THROWS_AS(compare_images(a, c, CompareThresholds{}), InputError);
   CHECK_THROWS_AS(read_linear_image("no/such/image.png"), InputError);
 }
 
-TEST_CASE("compare: counts and metrics match an independent computation", "[compare]") {
+TEST_CASE("compare: counts and metrics match an independent computation", "[unit][compare]") {
   const LinearImage a = random_image(37, 23, 3, 11);
   LinearImage b = a;
   Lcg rng{99};
@@ -240,7 +220,7 @@ TEST_CASE("compare: counts and metrics match an independent computation", "[comp
   CHECK(r.verdict == CompareVerdict::fail);
 }
 
-TEST_CASE("compare: SSIM is 1 for identical images and drops with noise", "[compare]") {
+TEST_CASE("compare: SSIM is 1 for identical images and drops with noise", "[unit][compare]") {
   const LinearImage a = random_image(30, 20, 3, 5);
   CHECK(ssim_luma(a, a) == Approx(1.0));
   LinearImage b = a;
@@ -251,8 +231,8 @@ TEST_CASE("compare: SSIM is 1 for identical images and drops with noise", "[comp
   CHECK(noisy == Approx(direct_ssim(a, b)).epsilon(1e-9));
 }
 
-TEST_CASE("compare: diff images are written and amplified", "[compare]") {
-  TempDir dir("diff");
+TEST_CASE("compare: diff images are written and amplified", "[unit][compare]") {
+  TempFolder dir("diff");
   LinearImage a = random_image(16, 8, 3, 3), b = a;
   b.pixels[0] += 0.01f;
   write_diff_image(dir.path / "diff.png", a, b, 16.0f);
@@ -260,42 +240,4 @@ TEST_CASE("compare: diff images are written and amplified", "[compare]") {
   REQUIRE(diff.width == 16);
   CHECK(diff.pixels[0] == Approx(0.16).margin(0.01));  // 0.01 x 16, back to linear
   CHECK(diff.pixels[3] == 0.0f);
-}
-
-TEST_CASE("compare: the normal quantile and the block test's false-positive rate", "[compare][regress]") {
-  CHECK(normal_quantile(0.975) == Approx(1.959963985).epsilon(1e-8));
-  CHECK(normal_quantile(0.5) == Approx(0.0).margin(1e-12));
-
-  // Null hypothesis: reference and new batches from the same distribution
-  // (per-pixel Gaussian noise around the same image). With alpha = 0.05 per
-  // frame, about 5% of the frames may fail, never many more.
-  constexpr int kTrials = 200;
-  const auto batches = [](std::uint64_t seed, float offset) {
-    std::vector<FrameBuffer> out;
-    Lcg rng{seed};
-    for (int k = 0; k < 4; ++k) {
-      FrameBuffer f;
-      f.width = 32;
-      f.height = 32;
-      for (int i = 0; i < 32 * 32; ++i) {
-        const float base = 0.2f + 0.6f * static_cast<float>((i * 7) % 32) / 32.0f;
-        for (int c = 0; c < 3; ++c) f.rgba.push_back(base + offset + static_cast<float>(0.3 * rng.gaussian()));
-        f.rgba.push_back(1.0f);
-      }
-      out.push_back(std::move(f));
-    }
-    return out;
-  };
-  int false_positives = 0;
-  for (int trial = 0; trial < kTrials; ++trial) {
-    const BlockStats reference = block_stats(batches(2 * trial + 1, 0.0f), 16, 0);
-    const BlockStats fresh = block_stats(batches(2 * trial + 2, 0.0f), 16, 1);
-    false_positives += block_test(reference, fresh, 0.05, 0.0).failed ? 1 : 0;
-  }
-  CHECK(false_positives <= 20);  // expected at most 10 (Bonferroni is conservative)
-
-  // A shift of 0.1 (about 7.5 standard errors of the difference of block means) is caught.
-  const BlockTestResult shifted = block_test(block_stats(batches(1, 0.0f), 16, 0), block_stats(batches(2, 0.1f), 16, 1), 1e-3, 0.0);
-  CHECK(shifted.failed);
-  CHECK(shifted.tests == 2 * 2 * 3);
 }

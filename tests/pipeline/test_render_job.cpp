@@ -9,18 +9,14 @@
 #include "camanim/base/errors.hpp"
 #include "camanim/image/frame_output.hpp"
 #include "camanim/pipeline/render_job.hpp"
+#include "support/temp_folder.hpp"
 
 using namespace camanim;
+using camanim::testing::TempFolder;
+using camanim::testing::entries_in;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path fresh_directory(const std::string& name) {
-  const fs::path directory = fs::temp_directory_path() / ("camanim_test_" + name);
-  fs::remove_all(directory);
-  fs::create_directories(directory);
-  return directory;
-}
 
 RenderJob small_job(const fs::path& out) {
   RenderJob job;
@@ -39,29 +35,26 @@ RenderReport run(const RenderJob& job) {
   return run_render_job(job, log, false, out);
 }
 
-std::size_t file_count(const fs::path& directory) {
-  std::size_t count = 0;
-  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(directory)) ++count;
-  return count;
-}
 
 }  // namespace
 
-TEST_CASE("render job: writes the frames with pose and fingerprint in the header", "[render-job]") {
-  const fs::path out = fresh_directory("job_write");
+TEST_CASE("render job: writes the frames with pose and fingerprint in the header", "[render][render-job]") {
+  const TempFolder folder("job_write");
+  const fs::path out = folder.path;
   const RenderReport report = run(small_job(out));
   REQUIRE(report.frames_rendered == 2);
   REQUIRE(fs::exists(out / "frame_0000.png"));
   REQUIRE(fs::exists(out / "frame_0010.png"));
-  REQUIRE(file_count(out) == 2);  // no temporaries left behind
+  REQUIRE(entries_in(out) == 2);  // no temporaries left behind
   const auto metadata = read_frame_metadata(out / "frame_0010.png");
   REQUIRE(metadata.at("camanim:frame") == "10");
   REQUIRE(metadata.count("camanim:fingerprint") == 1);
   REQUIRE(metadata.at("camanim:settings").find("integrator=eyelight") != std::string::npos);
 }
 
-TEST_CASE("render job: existing frames are never replaced unasked", "[render-job]") {
-  const fs::path out = fresh_directory("job_existing");
+TEST_CASE("render job: existing frames are never replaced unasked", "[render][render-job]") {
+  const TempFolder folder("job_existing");
+  const fs::path out = folder.path;
   { std::ofstream(out / "frame_0010.png") << "the user's file"; }
   REQUIRE_THROWS_AS(run(small_job(out)), InputError);
   REQUIRE_FALSE(fs::exists(out / "frame_0000.png"));  // refused before rendering anything
@@ -74,8 +67,9 @@ TEST_CASE("render job: existing frames are never replaced unasked", "[render-job
   REQUIRE(run(job).frames_rendered == 2);
 }
 
-TEST_CASE("render job: --skip-existing keeps up-to-date frames and re-renders stale ones", "[render-job]") {
-  const fs::path out = fresh_directory("job_skip");
+TEST_CASE("render job: --skip-existing keeps up-to-date frames and re-renders stale ones", "[render][render-job]") {
+  const TempFolder folder("job_skip");
+  const fs::path out = folder.path;
   RenderJob job = small_job(out);
   run(job);
   job.output.skip_existing = true;
@@ -91,8 +85,9 @@ TEST_CASE("render job: --skip-existing keeps up-to-date frames and re-renders st
   REQUIRE(again.frames_rendered == 1);
 }
 
-TEST_CASE("render job: bad input is refused before any output", "[render-job]") {
-  const fs::path out = fresh_directory("job_bad");
+TEST_CASE("render job: bad input is refused before any output", "[render][render-job]") {
+  const TempFolder folder("job_bad");
+  const fs::path out = folder.path;
   RenderJob job = small_job(out / "sub");
   job.shot.frames = "0-5000";
   REQUIRE_THROWS_AS(run(job), InputError);
@@ -111,8 +106,9 @@ TEST_CASE("render job: bad input is refused before any output", "[render-job]") 
   REQUIRE_FALSE(fs::exists(out / "sub"));
 }
 
-TEST_CASE("render job: an output directory that cannot be created is an output error", "[render-job]") {
-  const fs::path out = fresh_directory("job_unwritable");
+TEST_CASE("render job: an output directory that cannot be created is an output error", "[render][render-job]") {
+  const TempFolder folder("job_unwritable");
+  const fs::path out = folder.path;
   { std::ofstream(out / "file") << "x"; }
   RenderJob job = small_job(out / "file" / "frames");
   REQUIRE_THROWS_AS(run(job), OutputError);

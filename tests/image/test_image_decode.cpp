@@ -18,7 +18,7 @@ fs::path data_file(const char* name) { return fs::path(CAMANIM_TEST_DATA) / "sce
 
 }  // namespace
 
-TEST_CASE("scene: image decode keeps RGBA8 texels exactly, row 0 at the top, alpha unassociated") {
+TEST_CASE("scene: image decode keeps RGBA8 texels exactly, row 0 at the top, alpha unassociated", "[unit]") {
   const camanim::TextureImage image = camanim::read_texture_file(data_file("rgba8.png"));
   REQUIRE(image.width == 2);
   REQUIRE(image.height == 2);
@@ -26,7 +26,7 @@ TEST_CASE("scene: image decode keeps RGBA8 texels exactly, row 0 at the top, alp
   CHECK(image.name == data_file("rgba8.png").string());
 }
 
-TEST_CASE("scene: image decode expands grey, grey+alpha and 16-bit RGB to RGBA8") {
+TEST_CASE("scene: image decode expands grey, grey+alpha and 16-bit RGB to RGBA8", "[unit]") {
   CHECK(camanim::read_texture_file(data_file("grey8.png")).rgba ==
         std::vector<std::uint8_t>{10, 10, 10, 255, 200, 200, 200, 255});
   CHECK(camanim::read_texture_file(data_file("grey_alpha8.png")).rgba == std::vector<std::uint8_t>{100, 100, 100, 50});
@@ -34,7 +34,7 @@ TEST_CASE("scene: image decode expands grey, grey+alpha and 16-bit RGB to RGBA8"
   CHECK(camanim::read_texture_file(data_file("rgb16.png")).rgba == std::vector<std::uint8_t>{255, 128, 0, 255});
 }
 
-TEST_CASE("scene: image decode refuses bad data with a one-line InputError") {
+TEST_CASE("scene: image decode refuses bad data with a one-line InputError", "[unit]") {
   const std::vector<std::uint8_t> garbage{'n', 'o', 't', ' ', 'a', 'n', ' ', 'i', 'm', 'a', 'g', 'e'};
   auto message_of = [](auto&& call) {
     try {

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 //           for c in f + len(f).to_bytes(8, 'little'):
 //               s = ((s ^ c) * 0x100000001b3) % 2**64
 //       return '%016x' % s
-TEST_CASE("hash: FNV-1a 64 of known inputs", "[hash]") {
+TEST_CASE("hash: FNV-1a 64 of known inputs", "[unit][hash]") {
   CHECK(Hasher{}.hex() == "cbf29ce484222325");  // the offset basis
   Hasher empty_field;
   empty_field.add("");
@@ -32,7 +32,7 @@ TEST_CASE("hash: FNV-1a 64 of known inputs", "[hash]") {
   CHECK(word.value() == 0x5fddf9daa4281ca6ULL);
 }
 
-TEST_CASE("hash: field boundaries matter", "[hash]") {
+TEST_CASE("hash: field boundaries matter", "[unit][hash]") {
   Hasher ab_c, a_bc;
   ab_c.add("ab");
   ab_c.add("c");
@@ -42,7 +42,7 @@ TEST_CASE("hash: field boundaries matter", "[hash]") {
   CHECK(a_bc.hex() == "d3effa61b782f8b8");
 }
 
-TEST_CASE("hash: add_file equals add of the contents", "[hash]") {
+TEST_CASE("hash: add_file equals add of the contents", "[unit][hash]") {
   const fs::path file = fs::temp_directory_path() / ("camanim-test-hash-" + std::to_string(::getpid()));
   std::string contents;
   for (int i = 0; i < 200000; ++i) contents += static_cast<char>((i * 7919) & 0xff);  // > one read chunk

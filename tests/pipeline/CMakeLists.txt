@@ -1,0 +1,1 @@
+target_sources(camanim_tests PRIVATE test_render_job.cpp test_preview_job.cpp test_shot_session.cpp)
