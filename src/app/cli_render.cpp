@@ -37,6 +37,7 @@ struct RenderOptions {
   std::vector<float> environment_color;
   std::string pixel;
   std::string overlay;
+  int max_spp = 0;
 };
 
 std::vector<std::string> name_list(const auto& table) {
@@ -79,6 +80,15 @@ void apply_options(RenderOptions& o) {
     if (o.environment_color.size() != 3) throw InputError(located_message("", "--environment-color", "expected R,G,B"));
     environment.color = {o.environment_color[0], o.environment_color[1], o.environment_color[2]};
   }
+  if (o.max_spp > 0) {
+    if (shot.settings.spp > 0 && shot.settings.spp != o.max_spp)
+      throw InputError(located_message("", "--max-spp", "differs from --spp; give one of them"));
+    shot.settings.spp = o.max_spp;
+  }
+  const AdaptiveSettings& adaptive = shot.settings.adaptive;
+  if (!adaptive.enabled && (adaptive.min_spp > 0 || adaptive.time_limit > 0.0 || o.max_spp > 0))
+    throw InputError(located_message("", adaptive.min_spp > 0 ? "--min-spp" : o.max_spp > 0 ? "--max-spp" : "--time-limit",
+                                     "only applies with --adaptive"));
   if (!o.pixel.empty()) o.job.pixel = parse_pair(o.pixel, ',', "--pixel");
   o.job.output.overlay_path = o.overlay == "path";
 }
@@ -102,6 +112,22 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::IsMember(name_list(kIntegrators)))
       ->capture_default_str();
   command->add_option("--spp", shot.settings.spp, "Samples per pixel (default: per integrator)")->check(CLI::Range(1, 1 << 20));
+  command->add_flag("--adaptive", shot.settings.adaptive.enabled,
+                    "Adaptive sampling (path, preview, ao): pixels stop once their relative error is below "
+                    "--noise-threshold; --spp (or --max-spp) is then the most a pixel takes; writes a sample-count AOV");
+  command->add_option("--noise-threshold", shot.settings.adaptive.noise_threshold,
+                      "Adaptive sampling: relative standard error at which a pixel stops")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->capture_default_str();
+  command->add_option("--min-spp", shot.settings.adaptive.min_spp,
+                      "Adaptive sampling: samples every pixel takes first (default: the power of two >= sqrt(max))")
+      ->check(CLI::Range(1, 1 << 20));
+  command->add_option("--max-spp", o->max_spp, "Adaptive sampling: the most samples a pixel takes (the same as --spp)")
+      ->check(CLI::Range(1, 1 << 20));
+  command->add_option("--time-limit", shot.settings.adaptive.time_limit,
+                      "Adaptive sampling: seconds per frame after which no new round starts (pixels then depend on "
+                      "the machine's speed)")
+      ->check(CLI::Range(0.0, 1e9));
   command->add_option("--max-bounces", shot.settings.max_bounces, "Path tracing: scattering events per path")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();

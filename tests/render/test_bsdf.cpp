@@ -183,16 +183,52 @@ TEST_CASE("sampling: Owen-scrambled Sobol points are stratified in every element
 }
 
 TEST_CASE("sampling: a sample stream is reproducible and stratified across a pixel's samples", "[unit][sampling]") {
-  const PixelScrambles scrambles(5, 2, 10, 20);
-  SampleStream a(5, 2, 10, 20, 3, scrambles), b(5, 2, 10, 20, 3, scrambles);
-  REQUIRE(a.next_2d() == b.next_2d());
-  REQUIRE(a.next_float() == b.next_float());
-  // The first pair of 4 samples of one pixel falls into 4 different quadrants.
-  std::vector<int> quadrants(4, 0);
-  for (int s = 0; s < 4; ++s) {
-    SampleStream stream(5, 2, 10, 20, s, scrambles);
-    const glm::vec2 u = stream.next_2d();
-    ++quadrants[static_cast<std::size_t>((u.y < 0.5f ? 0 : 2) + (u.x < 0.5f ? 0 : 1))];
+  const PixelSampler pixel(5, 2, 10, 20), same_pixel(5, 2, 10, 20);
+  SampleStream a(pixel, 3), b(same_pixel, 3);
+  REQUIRE(a.pixel_filter() == b.pixel_filter());
+  REQUIRE(a.get_1d(Slot::bsdf_lobe) == b.get_1d(Slot::bsdf_lobe));
+  // Every dimension of every bounce is stratified over a pixel's first 8 samples:
+  // the filter pair falls into the 8 cells of a 4 x 2 grid, a 1D slot of the
+  // third bounce into the 8 eighths of [0, 1).
+  std::vector<int> cells(8, 0), eighths(8, 0);
+  std::vector<float> lobes, lenses;
+  for (int s = 0; s < 8; ++s) {
+    SampleStream stream(pixel, s);
+    const glm::vec2 u = stream.pixel_filter();
+    ++cells[static_cast<std::size_t>(static_cast<int>(u.y * 2.0f) * 4 + static_cast<int>(u.x * 4.0f))];
+    lenses.push_back(stream.lens().x);
+    stream.next_bounce();
+    stream.next_bounce();
+    const float roulette = stream.get_1d(Slot::roulette);
+    ++eighths[static_cast<std::size_t>(roulette * 8.0f)];
+    lobes.push_back(stream.get_1d(Slot::bsdf_lobe));
   }
-  for (int count : quadrants) REQUIRE(count == 1);
+  for (int count : cells) CHECK(count == 1);
+  for (int count : eighths) CHECK(count == 1);
+  CHECK(lobes != lenses);  // dimensions are scrambled independently
+  // Past the Sobol bounces the stream falls back to PCG32, still reproducible.
+  SampleStream deep_a(pixel, 3), deep_b(pixel, 3);
+  for (int bounce = 0; bounce < SampleStream::kSobolBounces; ++bounce) {
+    deep_a.next_bounce();
+    deep_b.next_bounce();
+  }
+  CHECK(deep_a.get_2d(Slot::bsdf_direction) == deep_b.get_2d(Slot::bsdf_direction));
+}
+
+TEST_CASE("sampling: 64 Owen-Sobol points form a (0,2)-net, so the byte-table Sobol dimension is right", "[unit][sampling]") {
+  // x is scrambled van der Corput, y Sobol's second dimension from the byte
+  // tables: any wrong table entry breaks some elementary interval.
+  for (std::uint32_t seed : {3u, 91u}) {
+    for (int a = 0; a <= 6; ++a) {
+      const int columns = 1 << a, rows = 1 << (6 - a);
+      std::vector<int> counts(64, 0);
+      for (std::uint32_t i = 0; i < 64; ++i) {
+        const glm::vec2 p = owen_sobol_2d(i, seed);
+        REQUIRE(first_of_owen_sobol(i, seed) == p.x);
+        ++counts[static_cast<std::size_t>(static_cast<int>(p.y * static_cast<float>(rows)) * columns +
+                                          static_cast<int>(p.x * static_cast<float>(columns)))];
+      }
+      for (int count : counts) REQUIRE(count == 1);
+    }
+  }
 }

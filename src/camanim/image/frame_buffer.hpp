@@ -18,6 +18,7 @@ struct FrameBuffer {
   std::vector<float> depth;   // optional AOV, 1 float/pixel: camera-ray distance in metres, +inf for misses
   std::vector<float> normal;  // optional AOV, 3 floats/pixel: world-space shading normal
   std::vector<float> albedo;  // optional AOV, 3 floats/pixel: linear base colour
+  std::vector<float> samples; // optional AOV, 1 float/pixel: samples taken (adaptive sampling)
 };
 
 }  // namespace camanim

@@ -348,6 +348,7 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
   check_size(buffer.depth, pixels, 1, "depth", true);
   check_size(buffer.normal, pixels, 3, "normal", true);
   check_size(buffer.albedo, pixels, 3, "albedo", true);
+  check_size(buffer.samples, pixels, 1, "samples", true);
   if (overlay && (overlay->width != buffer.width || overlay->height != buffer.height))
     throw InternalError("write_frame: overlay is " + std::to_string(overlay->width) + "x" + std::to_string(overlay->height) +
                         ", frame is " + std::to_string(buffer.width) + "x" + std::to_string(buffer.height));
@@ -369,6 +370,7 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
     if (!depth.empty()) layers.push_back({"depth", &depth, {"Z"}, true});
     if (!normal.empty()) layers.push_back({"normal", &normal, {"N.X", "N.Y", "N.Z"}, false});
     if (!albedo.empty()) layers.push_back({"albedo", &albedo, {"albedo.R", "albedo.G", "albedo.B"}, false});
+    if (!buffer.samples.empty()) layers.push_back({"samples", &buffer.samples, {"samples"}, true});
     return layers;
   }();
 

@@ -95,8 +95,9 @@ struct WriteReport {
 
 // Writes `buffer` to `file` in the format of its extension, with `metadata`
 // in the header. AOVs present in the buffer become extra channels of an EXR
-// frame (Z; N.X N.Y N.Z; albedo.R albedo.G albedo.B) or, for png/jpg/tif,
-// separate EXR files named by aov_path() ("depth", "normal", "albedo").
+// frame (Z; N.X N.Y N.Z; albedo.R albedo.G albedo.B; samples) or, for
+// png/jpg/tif, separate EXR files named by aov_path() ("depth", "normal",
+// "albedo", "samples").
 // Missing parent directories are created. Every file is first written to a
 // hidden temporary in the target's directory and renamed over the target only
 // when complete (AOV files first, the frame last), so a failure never leaves a

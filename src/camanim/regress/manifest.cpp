@@ -16,11 +16,11 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::array<std::string_view, 3> kTopFields{"description", "defaults", "cases"};
-constexpr std::array<std::string_view, 24> kCaseFields{
+constexpr std::array<std::string_view, 27> kCaseFields{
     "name",        "description", "scene",     "path",         "frames",      "resolution", "integrator", "spp",
     "seed",        "max_bounces", "threads",   "scene_index",  "environment", "environment_intensity",
     "default_sun", "clamp",       "ao_distance", "tone_map",   "exposure",    "thresholds", "diff_scale",
-    "reference",   "statistical", "poses"};
+    "reference",   "statistical", "poses", "adaptive", "noise_threshold", "min_spp"};
 constexpr std::array<std::string_view, 6> kThresholdFields{"fail", "fail_percent", "hard_fail", "warn", "warn_percent", "min_ssim"};
 constexpr std::array<std::string_view, 5> kStatisticalFields{"block", "batches", "alpha", "sigma_floor", "reference_seed"};
 constexpr std::array<std::string_view, 4> kPoseFields{"golden", "fps", "position_tolerance", "orientation_tolerance"};
@@ -101,6 +101,9 @@ void read_shot(const JsonObject& r, const fs::path& base, ShotSpec& shot) {
   settings.max_bounces = r.integer_or("max_bounces", defaults.settings.max_bounces, 0, 1024);
   settings.clamp_indirect = static_cast<float>(r.number_or("clamp", defaults.settings.clamp_indirect, 0.0));
   settings.ao_distance = static_cast<float>(r.number_or("ao_distance", defaults.settings.ao_distance, 0.0));
+  settings.adaptive.enabled = r.boolean_or("adaptive", defaults.settings.adaptive.enabled);
+  settings.adaptive.noise_threshold = r.number_or("noise_threshold", defaults.settings.adaptive.noise_threshold, 1e-6, 1.0);
+  settings.adaptive.min_spp = r.integer_or("min_spp", defaults.settings.adaptive.min_spp, 0, 1 << 20);
   shot.threads = r.integer_or("threads", defaults.threads, 0, 4096);
   shot.scene_index = r.integer_or("scene_index", defaults.scene_index, -1, 1 << 20);
   LightingSettings& lighting = settings.lighting;

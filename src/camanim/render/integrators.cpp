@@ -152,11 +152,11 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     const ShadingBsdf bsdf(bsdf_of(surface), frame.to_local(-direction));
     const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
 
-    add(throughput * one_punctual_light(scene, surface, bsdf, frame, point, rng.next_float(), rays), bounce);
+    add(throughput * one_punctual_light(scene, surface, bsdf, frame, point, rng.get_1d(Slot::light_select), rays), bounce);
 
     if (lights.has_emissive()) {
-      const float u_select = rng.next_float();
-      const LightSample sample = lights.sample_emissive(surface.position, u_select, rng.next_2d());
+      const float u_select = rng.get_1d(Slot::emitter_select);
+      const LightSample sample = lights.sample_emissive(surface.position, u_select, rng.get_2d(Slot::emitter_point));
       if (sample.pdf > 0.0f && glm::dot(sample.direction, surface.geometric_normal) > 0.0f) {
         const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sample.direction));
         if (max_component(f.f_cos) > 0.0f && visible(scene, point, sample, rays))
@@ -164,7 +164,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
       }
     }
 
-    const Environment::Sample sky = environment.needs_light_sampling() ? environment.sample(rng.next_2d())
+    const Environment::Sample sky = environment.needs_light_sampling() ? environment.sample(rng.get_2d(Slot::environment_point))
                                                                         : Environment::Sample{};
     if (sky.pdf > 0.0f && glm::dot(sky.direction, surface.geometric_normal) > 0.0f) {
       const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sky.direction));
@@ -175,8 +175,8 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
       }
     }
 
-    const float u_lobe = rng.next_float();
-    const GltfBsdf::Sample scattered = bsdf.sample(u_lobe, rng.next_2d());
+    const float u_lobe = rng.get_1d(Slot::bsdf_lobe);
+    const GltfBsdf::Sample scattered = bsdf.sample(u_lobe, rng.get_2d(Slot::bsdf_direction));
     if (!(scattered.pdf > 0.0f)) break;
     const glm::vec3 next_direction = frame.to_world(scattered.wi);
     if (glm::dot(next_direction, surface.geometric_normal) <= 0.0f) break;  // below the true surface
@@ -186,9 +186,10 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
 
     if (bounce >= 2) {  // Russian roulette, keeping the estimate unbiased
       const float survive = std::min(0.95f, max_component(throughput));
-      if (rng.next_float() >= survive) break;
+      if (rng.get_1d(Slot::roulette) >= survive) break;
       throughput /= survive;
     }
+    rng.next_bounce();
     origin = point;
     direction = glm::normalize(next_direction);
   }
@@ -215,7 +216,7 @@ RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& 
   // whose weight grows with the free distance, which is far less grainy than a hit/miss test.
   float ambient_visibility = surface.occlusion;
   const float reach = occlusion_reach(scene, settings);
-  const glm::vec3 ao_direction = frame.to_world(sample_cosine_hemisphere(rng.next_2d()));
+  const glm::vec3 ao_direction = frame.to_world(sample_cosine_hemisphere(rng.get_2d(Slot::occlusion)));
   if (glm::dot(ao_direction, surface.geometric_normal) > 0.0f) {
     ++rays;
     TraceHit blocker;
@@ -235,8 +236,8 @@ RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& 
   result.radiance += reflectance * blurred * ambient_visibility;
   // Emissive triangles light the preview through one light sample as well.
   if (scene.lights().has_emissive()) {
-    const float u_select = rng.next_float();
-    const LightSample sample = scene.lights().sample_emissive(surface.position, u_select, rng.next_2d());
+    const float u_select = rng.get_1d(Slot::emitter_select);
+    const LightSample sample = scene.lights().sample_emissive(surface.position, u_select, rng.get_2d(Slot::emitter_point));
     if (sample.pdf > 0.0f && glm::dot(sample.direction, surface.geometric_normal) > 0.0f) {
       const glm::vec3 f = bsdf.evaluate(frame.to_local(sample.direction)).f_cos;
       if (max_component(f) > 0.0f && visible(scene, point, sample, rays)) result.radiance += f * sample.contribution;
@@ -258,7 +259,7 @@ RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& setti
   const Frame frame = Frame::from_normal(surface.shading_normal);
   const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
   const float reach = occlusion_reach(scene, settings);
-  const glm::vec3 direction = frame.to_world(sample_cosine_hemisphere(rng.next_2d()));
+  const glm::vec3 direction = frame.to_world(sample_cosine_hemisphere(rng.get_2d(Slot::occlusion)));
   float visibility = 0.0f;
   if (glm::dot(direction, surface.geometric_normal) > 0.0f) {
     ++rays;

@@ -1,5 +1,7 @@
 #include "camanim/render/render_settings.hpp"
 
+#include <algorithm>
+
 #include "camanim/base/name_table.hpp"
 #include "camanim/base/text.hpp"
 
@@ -13,6 +15,14 @@ int default_spp(Integrator integrator) {
   for (const IntegratorInfo& info : kIntegrators)
     if (info.value == integrator) return info.default_spp;
   return 1;
+}
+
+int adaptive_min_spp(const RenderSettings& settings) {
+  const int most = settings.samples_per_pixel();
+  if (settings.adaptive.min_spp > 0) return std::min(settings.adaptive.min_spp, most);
+  int first = 4;
+  while (first * first < most) first *= 2;
+  return std::min(first, most);
 }
 
 std::string_view to_string(EnvironmentKind kind) { return name_in(kEnvironmentKinds, kind); }
@@ -62,6 +72,12 @@ std::string describe_render_settings(const RenderSettings& settings) {
   text.add("integrator", to_string(integrator))
       .add("spp", std::to_string(settings.samples_per_pixel()))
       .add("seed", std::to_string(settings.seed));
+  if (settings.adaptive_sampling()) {
+    text.add("adaptive", "on")
+        .add("noise_threshold", format_double(settings.adaptive.noise_threshold))
+        .add("min_spp", std::to_string(adaptive_min_spp(settings)));
+    if (settings.adaptive.time_limit > 0.0) text.add("time_limit", format_double(settings.adaptive.time_limit));
+  }
   if (integrator == Integrator::path)
     text.add("max_bounces", std::to_string(settings.max_bounces)).add("clamp", format_double(settings.clamp_indirect));
   if (integrator == Integrator::preview || integrator == Integrator::ao) text.add("ao_distance", format_double(settings.ao_distance));

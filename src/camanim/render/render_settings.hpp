@@ -71,9 +71,20 @@ struct LightingSettings {
   float sun_illuminance = 3.0f;
 };
 
+// Adaptive sampling as in Cycles: each pixel takes samples in doubling rounds
+// and stops once its estimated relative error is below the threshold.
+struct AdaptiveSettings {
+  bool enabled = false;
+  double noise_threshold = 0.01;  // relative standard error at which a pixel stops
+  int min_spp = 0;                // samples every pixel takes first; 0 = automatic
+  // Seconds per frame after which no further round starts; 0 = none. The only
+  // setting that makes pixels depend on the machine's speed.
+  double time_limit = 0.0;
+};
+
 struct RenderSettings {
   Integrator integrator = Integrator::path;
-  int spp = 0;  // 0 = the integrator's default
+  int spp = 0;  // 0 = the integrator's default; the most a pixel takes under adaptive sampling
   int max_bounces = 4;
   std::uint64_t seed = 0;
   float ao_distance = 0.0f;  // 0 = 10% of the scene's bounding-box diagonal
@@ -82,12 +93,19 @@ struct RenderSettings {
   float clamp_indirect = 10.0f;
   bool transparent_background = false;  // camera rays that miss contribute nothing (alpha output)
   LightingSettings lighting;
+  AdaptiveSettings adaptive;
   bool aov_depth = false;
   bool aov_normal = false;
   bool aov_albedo = false;
 
   int samples_per_pixel() const { return spp > 0 ? spp : default_spp(integrator); }
+  // Adaptive sampling applies to the integrators that trace one ray at a time.
+  bool adaptive_sampling() const { return adaptive.enabled && integrator != Integrator::eyelight; }
 };
+
+// The first round's samples: min_spp, or the power of two at or above the
+// square root of the maximum (at least 4, at most the maximum).
+int adaptive_min_spp(const RenderSettings& settings);
 
 // The lighting as one line of "key=value" text: equal text, equal lights.
 std::string describe_lighting(const LightingSettings& lighting);

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include <glm/glm.hpp>
 
@@ -61,40 +62,88 @@ inline Pcg32 sample_rng(std::uint64_t seed, int frame, int x, int y, int sample)
   return Pcg32(pixel_seed(seed, frame, x, y), mix64(static_cast<std::uint64_t>(sample) + 0x632be59bd9b4e019ULL));
 }
 
-// Scrambling seeds of one pixel: a shuffle and two Owen scrambles per stratified pair.
-struct PixelScrambles {
-  static constexpr int kPairs = 8;
-  std::array<std::array<std::uint32_t, 3>, kPairs> seeds{};
-  PixelScrambles(std::uint64_t seed, int frame, int x, int y);
+// The random numbers a camera sample draws at each bounce. Every bounce has the
+// same slots, and slot k of bounce b is the same Sobol dimension for every sample
+// of a pixel: stratification across a pixel's samples needs each purpose to keep
+// its own dimension, whatever the path did before.
+enum class Slot : std::uint8_t {
+  light_select,      // 1D: which punctual light
+  emitter_select,    // 1D: which emissive triangle
+  emitter_point,     // 2D: where on it
+  environment_point, // 2D: environment-map direction
+  bsdf_lobe,         // 1D: specular or diffuse
+  bsdf_direction,    // 2D: the scattered direction
+  roulette,          // 1D: Russian roulette
+  occlusion,         // 2D: ambient-occlusion direction (preview, ao)
+  count
 };
 
-// The point `index` of a 2D Owen-scrambled Sobol (0,2)-sequence with the given
-// shuffle and scramble seeds (Burley 2020, "Practical hash-based Owen scrambling"):
-// any power-of-two prefix of a pixel's samples is stratified in both dimensions and
-// in every elementary interval.
-glm::vec2 owen_sobol_2d(std::uint32_t index, const std::array<std::uint32_t, 3>& seeds);
-glm::vec2 owen_sobol_2d(std::uint32_t index, std::uint32_t seed);  // seeds derived from one
+// The point `index` of a 2D Owen-scrambled Sobol (0,2)-sequence for one
+// dimension pair, shuffled and scrambled by `seed` (Burley 2020, "Practical
+// hash-based Owen scrambling"): every power-of-two prefix of a pixel's samples
+// is stratified in both dimensions and in every elementary interval, and pairs
+// with different seeds are decorrelated. first_of_owen_sobol is its x alone.
+glm::vec2 owen_sobol_2d(std::uint32_t index, std::uint32_t seed);
+float first_of_owen_sobol(std::uint32_t index, std::uint32_t seed);
 
-// Random numbers for one camera sample. The first PixelScrambles::kPairs 2D draws
-// (pixel filter, lens, then the first bounces' light and BSDF directions) come from
-// their own shuffled Owen-Sobol sequence, so the samples of a pixel cover each pair's
-// square evenly; 1D draws and later pairs come from PCG32. Everything derives from
-// (seed, frame, pixel, sample), so pixels never depend on scheduling.
+// What every sample of one pixel of one frame shares: its scramble hash and the
+// seed of its PCG32 fallback streams (computed once per pixel, not per sample).
+struct PixelSampler {
+  std::uint64_t seed;  // pixel_seed(seed, frame, x, y)
+  std::uint32_t hash;  // scrambles the pixel's Sobol dimensions
+  PixelSampler(std::uint64_t render_seed, int frame, int x, int y)
+      : seed(pixel_seed(render_seed, frame, x, y)), hash(static_cast<std::uint32_t>(seed >> 32)) {}
+};
+
+// Random numbers for one camera sample: the pixel filter, the lens, then for each
+// bounce every Slot, all from Owen-scrambled Sobol points with a seed per
+// (pixel, dimension), so a pixel's samples cover each dimension evenly. Bounces
+// past kSobolBounces take PCG32 numbers (their contribution is small). Everything
+// derives from (seed, frame, pixel, sample), so pixels never depend on scheduling.
 class SampleStream {
  public:
-  SampleStream(std::uint64_t seed, int frame, int x, int y, int sample, const PixelScrambles& scrambles)
-      : rng_(sample_rng(seed, frame, x, y, sample)), scrambles_(&scrambles), sample_(static_cast<std::uint32_t>(sample)) {}
-  float next_float() { return rng_.next_float(); }
-  glm::vec2 next_2d() {
-    if (pair_ >= PixelScrambles::kPairs) return rng_.next_2d();
-    return owen_sobol_2d(sample_, scrambles_->seeds[static_cast<std::size_t>(pair_++)]);
+  static constexpr int kSobolBounces = 32;
+
+  SampleStream(const PixelSampler& pixel, int sample) : pixel_(&pixel), sample_(static_cast<std::uint32_t>(sample)) {}
+
+  glm::vec2 pixel_filter() const { return owen_sobol_2d(sample_, dimension_seed(0)); }
+  glm::vec2 lens() const { return owen_sobol_2d(sample_, dimension_seed(1)); }
+
+  // Moves on to the slots of the next bounce (the first bounce needs no call).
+  void next_bounce() { ++bounce_; }
+  int bounce() const { return bounce_; }
+
+  float get_1d(Slot slot) {
+    if (bounce_ >= kSobolBounces) return fallback().next_float();
+    return first_of_owen_sobol(sample_, dimension_seed(slot_index(slot)));
+  }
+  glm::vec2 get_2d(Slot slot) {
+    if (bounce_ >= kSobolBounces) return fallback().next_2d();
+    return owen_sobol_2d(sample_, dimension_seed(slot_index(slot)));
   }
 
  private:
-  Pcg32 rng_;
-  const PixelScrambles* scrambles_;
+  std::uint32_t slot_index(Slot slot) const {
+    return 2u + static_cast<std::uint32_t>(bounce_) * static_cast<std::uint32_t>(Slot::count) + static_cast<std::uint32_t>(slot);
+  }
+  // A well-mixed seed per (pixel, dimension): the Murmur3 finaliser of their combination.
+  std::uint32_t dimension_seed(std::uint32_t dimension) const {
+    std::uint32_t h = pixel_->hash ^ (dimension * 0x9e3779b9u + 0x7f4a7c15u);
+    h ^= h >> 16;
+    h *= 0x85ebca6bu;
+    h ^= h >> 13;
+    h *= 0xc2b2ae35u;
+    return h ^ (h >> 16);
+  }
+  Pcg32& fallback() {
+    if (!fallback_) fallback_.emplace(pixel_->seed, mix64(static_cast<std::uint64_t>(sample_) + 0x632be59bd9b4e019ULL));
+    return *fallback_;
+  }
+
+  const PixelSampler* pixel_;
   std::uint32_t sample_;
-  int pair_ = 0;
+  int bounce_ = 0;
+  std::optional<Pcg32> fallback_;
 };
 
 // An orthonormal basis around a unit normal (Duff et al. 2017, branchless).

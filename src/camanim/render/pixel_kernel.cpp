@@ -1,0 +1,70 @@
+#include "camanim/render/pixel_kernel.hpp"
+
+#include <cmath>
+
+#include "camanim/render/renderer.hpp"
+
+namespace camanim::render {
+
+namespace {
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+}  // namespace
+
+FastPinhole::FastPinhole(const FrameCamera& camera)
+    : origin(camera.origin), right(camera.right), up(camera.up), forward(camera.forward),
+      scale_x(static_cast<float>(2.0 * camera.tan_half_vfov * camera.aspect() / camera.width)),
+      scale_y(static_cast<float>(2.0 * camera.tan_half_vfov / camera.height)),
+      tan_half(static_cast<float>(camera.tan_half_vfov)), aspect(static_cast<float>(camera.aspect())) {}
+
+CameraRay lens_camera_ray(const FrameCamera& camera, glm::dvec2 pixel, const SampleStream& rng) {
+  const Ray ray = generate_ray(camera, pixel);
+  glm::dvec3 origin = ray.origin;
+  glm::dvec3 direction = ray.direction;
+  if (camera.aperture_radius > 0.0 && camera.projection == Projection::perspective) {
+    const glm::dvec3 focus = origin + direction * (camera.focus_distance / glm::dot(direction, camera.forward));
+    const glm::vec2 lens = sample_disk(rng.lens()) * static_cast<float>(camera.aperture_radius);
+    origin += static_cast<double>(lens.x) * camera.right + static_cast<double>(lens.y) * camera.up;
+    direction = glm::normalize(focus - origin);
+  }
+  return {glm::vec3(origin), glm::vec3(direction)};
+}
+
+PixelKernel::PixelKernel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame)
+    : scene_(&scene),
+      camera_(&camera),
+      settings_(&settings),
+      frame_(frame),
+      pinhole_(camera),
+      simple_pinhole_(camera.projection == Projection::perspective && camera.aperture_radius <= 0.0) {}
+
+void PixelKernel::add_samples(int x, int y, int first, int end, SampleSums& sums) const {
+  const PixelSampler pixel(settings_->seed, frame_, x, y);
+  for (int s = first; s < end; ++s) {
+    SampleStream rng(pixel, s);
+    const glm::vec2 offset = filter_.sample(rng.pixel_filter());
+    const CameraRay ray =
+        simple_pinhole_
+            ? CameraRay{pinhole_.origin, pinhole_.direction(static_cast<float>(x) + 0.5f + offset.x,
+                                                            static_cast<float>(y) + 0.5f + offset.y)}
+            : lens_camera_ray(*camera_, {x + 0.5 + static_cast<double>(offset.x), y + 0.5 + static_cast<double>(offset.y)}, rng);
+    RadianceResult result;
+    switch (settings_->integrator) {
+      case Integrator::path: result = radiance_path(*scene_, *settings_, ray, rng, sums.rays); break;
+      case Integrator::preview: result = radiance_preview(*scene_, *settings_, ray, rng, sums.rays); break;
+      case Integrator::ao: result = radiance_ao(*scene_, *settings_, ray, rng, sums.rays); break;
+      case Integrator::eyelight: break;  // packets: see the eyelight blocks in renderer.cpp
+    }
+    if (!result.hit && settings_->transparent_background) result.radiance = glm::vec3(0.0f);
+    if (!finite(result.radiance)) {
+      ++sums.nonfinite;
+      result.radiance = glm::vec3(0.0f);
+    }
+    sums.radiance += result.radiance;
+    sums.covered += result.hit ? 1 : 0;
+    ++sums.count;
+  }
+}
+
+}  // namespace camanim::render
