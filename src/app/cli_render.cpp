@@ -113,7 +113,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       ->capture_default_str();
   command->add_option("--spp", shot.settings.spp, "Samples per pixel (default: per integrator)")->check(CLI::Range(1, 1 << 20));
   command->add_flag("--adaptive", shot.settings.adaptive.enabled,
-                    "Adaptive sampling (path, preview, ao): pixels stop once their relative error is below "
+                    "Adaptive sampling (path, ao): pixels stop once their relative error is below "
                     "--noise-threshold; --spp (or --max-spp) is then the most a pixel takes; writes a sample-count AOV");
   command->add_option("--noise-threshold", shot.settings.adaptive.noise_threshold,
                       "Adaptive sampling: relative standard error at which a pixel stops")

@@ -141,4 +141,7 @@ if(CAMANIM_RENDERING)
            --environment tests/render/data/gradient_sky.exr --overwrite)
   cli_test(render_environment_missing 2 ONE_LINE STDERR "no_sky.exr" ARGS render scenes/colonnade.glb
            paths/flythrough.json -o "${render_out}/env2_####.png" --frames 30 --environment tests/render/data/no_sky.exr)
+  cli_test(render_adaptive_preview_refused 2 ONE_LINE STDERR "--adaptive: applies to the path and ao integrators, not preview"
+           ARGS render scenes/colonnade.glb paths/flythrough.json -o "${render_out}/adp_####.png" --frames 30
+           --integrator preview --adaptive)
 endif()

@@ -37,8 +37,13 @@ LoadedScene SceneLibrary::get(const ShotSpec& spec, std::ostream& log) {
 
   const LightingSettings& lighting = spec.settings.lighting;
   const bool has_map = lighting.environment.kind == EnvironmentKind::map;
-  const std::string render_key =
-      scene_key + "|" + describe_lighting(lighting) + (has_map ? "|" + lighting.environment.map.string() : "");
+  std::string render_key = scene_key;
+  render_key += '|';
+  render_key += describe_lighting(lighting);
+  if (has_map) {
+    render_key += '|';
+    render_key += lighting.environment.map.string();
+  }
   auto built = render_scenes_.find(render_key);
   if (built == render_scenes_.end()) {
     FloatImage environment_map;

@@ -34,6 +34,11 @@ ShotPlan::ShotPlan(ShotSpec spec) : spec_(std::move(spec)) {
   width_ = spec_.width.value_or(path_->width);
   height_ = spec_.height.value_or(path_->height);
   check_frame_size(spec_, *path_, width_, height_);
+  const RenderSettings& settings = spec_.settings;
+  if (settings.adaptive.enabled && !settings.adaptive_sampling())
+    throw InputError(located_message("", spec_.adaptive_source,
+                                     "applies to the path and ao integrators, not " +
+                                         std::string(to_string(settings.integrator))));
   if (spec_.batches < 1 || spec_.batches > spec_.settings.samples_per_pixel())
     throw InputError(located_message("", "batches", "need at least one sample each: spp " +
                                                         std::to_string(spec_.settings.samples_per_pixel()) + ", batches " +

@@ -26,10 +26,11 @@ struct ShotSpec {
   // samples (seeds from batch_seed()); regression tests compare their statistics.
   int batches = 1;
   int threads = 0;  // worker threads, 0 = all cores; never changes the pixels
-  // Where the frame list and the resolution override came from, for messages:
+  // Where the frame list, the resolution override and adaptive came from, for messages:
   // the options, or a manifest's "file: cases[2].frames".
   std::string frames_source = "--frames";
   std::string resolution_source = "--resolution";
+  std::string adaptive_source = "--adaptive";
 };
 
 }  // namespace camanim

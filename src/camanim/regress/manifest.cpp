@@ -102,6 +102,7 @@ void read_shot(const JsonObject& r, const fs::path& base, ShotSpec& shot) {
   settings.clamp_indirect = static_cast<float>(r.number_or("clamp", defaults.settings.clamp_indirect, 0.0));
   settings.ao_distance = static_cast<float>(r.number_or("ao_distance", defaults.settings.ao_distance, 0.0));
   settings.adaptive.enabled = r.boolean_or("adaptive", defaults.settings.adaptive.enabled);
+  shot.adaptive_source = r.file() + ": " + r.item("adaptive");
   settings.adaptive.noise_threshold = r.number_or("noise_threshold", defaults.settings.adaptive.noise_threshold, 1e-6, 1.0);
   settings.adaptive.min_spp = r.integer_or("min_spp", defaults.settings.adaptive.min_spp, 0, 1 << 20);
   shot.threads = r.integer_or("threads", defaults.threads, 0, 4096);

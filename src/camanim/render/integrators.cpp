@@ -29,21 +29,6 @@ bool visible(const RenderScene& scene, const glm::vec3& origin, const LightSampl
   return !scene.tracer().occluded(origin, light.direction, 0.0f, tfar);
 }
 
-// Direct light from every punctual light (delta lights: no MIS needed).
-glm::vec3 punctual_light(const RenderScene& scene, const SurfacePoint& surface, const ShadingBsdf& bsdf,
-                         const Frame& frame, const glm::vec3& origin, std::uint64_t& rays) {
-  glm::vec3 sum(0.0f);
-  for (const PunctualLight& light : scene.lights().punctual()) {
-    const LightSample sample = scene.lights().sample_punctual(light, surface.position);
-    if (max_component(sample.contribution) <= 0.0f) continue;
-    if (glm::dot(sample.direction, surface.geometric_normal) <= 0.0f) continue;
-    const glm::vec3 f = bsdf.evaluate(frame.to_local(sample.direction)).f_cos;
-    if (max_component(f) <= 0.0f) continue;
-    if (visible(scene, origin, sample, rays)) sum += f * sample.contribution;
-  }
-  return sum;
-}
-
 // One punctual light chosen in proportion to its unshadowed contribution, so a
 // path pays for one shadow ray however many lights the scene has (unbiased).
 glm::vec3 one_punctual_light(const RenderScene& scene, const SurfacePoint& surface, const ShadingBsdf& bsdf,
@@ -192,56 +177,6 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     rng.next_bounce();
     origin = point;
     direction = glm::normalize(next_direction);
-  }
-  return result;
-}
-
-RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                                SampleStream& rng, std::uint64_t& rays) {
-  RadianceResult result;
-  const std::optional<SurfacePoint> found = first_surface(scene, ray, rays);
-  if (!found) {
-    result.radiance = scene.environment().radiance(ray.direction);
-    return result;
-  }
-  result.hit = true;
-  const SurfacePoint& surface = *found;
-  const Frame frame = Frame::from_normal(surface.shading_normal);
-  const glm::vec3 wo = frame.to_local(-ray.direction);
-  const ShadingBsdf bsdf(bsdf_of(surface), wo);
-  const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
-  result.radiance = surface.emission + punctual_light(scene, surface, bsdf, frame, point, rays);
-
-  // Ambient: the sky's cosine-weighted mean, darkened by one ambient-occlusion ray
-  // whose weight grows with the free distance, which is far less grainy than a hit/miss test.
-  float ambient_visibility = surface.occlusion;
-  const float reach = occlusion_reach(scene, settings);
-  const glm::vec3 ao_direction = frame.to_world(sample_cosine_hemisphere(rng.get_2d(Slot::occlusion)));
-  if (glm::dot(ao_direction, surface.geometric_normal) > 0.0f) {
-    ++rays;
-    TraceHit blocker;
-    if (scene.tracer().intersect(point, ao_direction, 0.0f, reach, blocker))
-      ambient_visibility *= 0.2f + 0.8f * std::sqrt(blocker.t / reach);
-  }
-  const glm::vec3 diffuse = surface.base_color * (1.0f - surface.metallic);
-  result.radiance += diffuse * scene.environment().ambient_up() * ambient_visibility;
-  // Glossy surfaces mirror the environment (no occlusion: a preview approximation).
-  const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), surface.base_color, surface.metallic);
-  const float cos_view = std::max(0.0f, wo.z);
-  const float fresnel_tail = std::pow(1.0f - cos_view, 5.0f);
-  const glm::vec3 reflectance = f0 + (glm::vec3(1.0f) - f0) * fresnel_tail * (1.0f - surface.roughness);
-  const glm::vec3 mirror = glm::reflect(ray.direction, surface.shading_normal);
-  const glm::vec3 blurred = glm::mix(scene.environment().radiance(mirror), scene.environment().ambient_up(),
-                                     surface.roughness);
-  result.radiance += reflectance * blurred * ambient_visibility;
-  // Emissive triangles light the preview through one light sample as well.
-  if (scene.lights().has_emissive()) {
-    const float u_select = rng.get_1d(Slot::emitter_select);
-    const LightSample sample = scene.lights().sample_emissive(surface.position, u_select, rng.get_2d(Slot::emitter_point));
-    if (sample.pdf > 0.0f && glm::dot(sample.direction, surface.geometric_normal) > 0.0f) {
-      const glm::vec3 f = bsdf.evaluate(frame.to_local(sample.direction)).f_cos;
-      if (max_component(f) > 0.0f && visible(scene, point, sample, rays)) result.radiance += f * sample.contribution;
-    }
   }
   return result;
 }

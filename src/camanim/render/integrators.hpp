@@ -1,5 +1,6 @@
-// Radiance estimators for one camera ray: preview, path and ao. Each takes its
-// random numbers from the sample's own generator and counts the rays it traces.
+// Radiance estimators for one camera ray: path and ao (preview shades 4 x 4
+// blocks: preview_blocks.hpp). Each takes its random numbers from the sample's
+// own stream and counts the rays it traces.
 #pragma once
 
 #include <cstdint>
@@ -27,8 +28,6 @@ struct RadianceResult {
 
 RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
                              SampleStream& rng, std::uint64_t& rays);
-RadianceResult radiance_preview(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                                SampleStream& rng, std::uint64_t& rays);
 RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
                            SampleStream& rng, std::uint64_t& rays);
 

@@ -52,8 +52,8 @@ void PixelKernel::add_samples(int x, int y, int first, int end, SampleSums& sums
     RadianceResult result;
     switch (settings_->integrator) {
       case Integrator::path: result = radiance_path(*scene_, *settings_, ray, rng, sums.rays); break;
-      case Integrator::preview: result = radiance_preview(*scene_, *settings_, ray, rng, sums.rays); break;
       case Integrator::ao: result = radiance_ao(*scene_, *settings_, ray, rng, sums.rays); break;
+      case Integrator::preview:   // 4 x 4 blocks: preview_blocks.hpp
       case Integrator::eyelight: break;  // packets: see the eyelight blocks in renderer.cpp
     }
     if (!result.hit && settings_->transparent_background) result.radiance = glm::vec3(0.0f);

@@ -51,7 +51,8 @@ class PixelKernel {
  public:
   PixelKernel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame);
 
-  // Adds samples [first, end) of pixel (x, y) to `sums`. Sample s is the same
+  // Adds samples [first, end) of pixel (x, y) to `sums` for the integrators that
+  // trace one camera ray at a time (path, ao). Sample s is the same
   // whichever range it is rendered in, so a pixel's estimate never depends on
   // how its samples were split into rounds.
   void add_samples(int x, int y, int first, int end, SampleSums& sums) const;

@@ -248,16 +248,47 @@ void RayTracer::intersect_packet(const RayPacket& rays, HitPacket& hits) const {
     hits.t[k] = packet.ray.tfar[i];
     hits.b1[k] = packet.hit.u[i];
     hits.b2[k] = packet.hit.v[i];
+    hits.triangle[k] = packet.hit.primID[i];
     glm::vec3 normal(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]);
     if (packet.hit.instID[0][i] != RTC_INVALID_GEOMETRY_ID) {
       const int instance = impl_->top_targets[packet.hit.instID[0][i]].instance;
       hits.instance[k] = instance;
+      hits.primitive[k] = static_cast<int>(packet.hit.geomID[i]);
       normal = geometry_->instances()[static_cast<std::size_t>(instance)].normal_from_object * normal;
     } else {
-      hits.instance[k] = impl_->top_targets[packet.hit.geomID[i]].instance;
+      const HitTarget& target = impl_->top_targets[packet.hit.geomID[i]];
+      hits.instance[k] = target.instance;
+      hits.primitive[k] = target.primitive;
     }
     hits.world_normal[k] = normal;
   }
+}
+
+void RayTracer::occluded_packet(const RayPacket& rays, std::array<bool, kPacketSize>& blocked) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  // No RTC_INTERSECT_CONTEXT_FLAG_COHERENT here: with it, Embree 3.13.5's rtcOccluded16
+  // never returned on the colonnade's shadow packets (robust mode, instances, AVX-512).
+  alignas(64) RTCRay16 packet;
+  alignas(64) int valid[kPacketSize];
+  for (int i = 0; i < kPacketSize; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    valid[i] = rays.valid[k];
+    packet.org_x[i] = rays.org_x[k];
+    packet.org_y[i] = rays.org_y[k];
+    packet.org_z[i] = rays.org_z[k];
+    packet.dir_x[i] = rays.dir_x[k];
+    packet.dir_y[i] = rays.dir_y[k];
+    packet.dir_z[i] = rays.dir_z[k];
+    packet.tnear[i] = 0.0f;
+    packet.tfar[i] = rays.tfar[k];
+    packet.time[i] = 0.0f;
+    packet.mask[i] = 0xffffffffu;
+    packet.id[i] = static_cast<unsigned>(i);
+    packet.flags[i] = 0;
+  }
+  rtcOccluded16(valid, impl_->top, &context, &packet);
+  for (int i = 0; i < kPacketSize; ++i) blocked[static_cast<std::size_t>(i)] = valid[i] != 0 && packet.tfar[i] < 0.0f;
 }
 
 }  // namespace camanim::render

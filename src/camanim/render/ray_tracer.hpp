@@ -29,6 +29,14 @@ struct HitPacket {
   std::array<float, kPacketSize> t, b1, b2;
   std::array<glm::vec3, kPacketSize> world_normal;  // unnormalised geometric normal, world space
   std::array<int, kPacketSize> instance;  // -1 = miss
+  std::array<int, kPacketSize> primitive;
+  std::array<std::uint32_t, kPacketSize> triangle;
+
+  bool hit(int lane) const { return instance[static_cast<std::size_t>(lane)] >= 0; }
+  TraceHit trace_hit(int lane) const {
+    const auto k = static_cast<std::size_t>(lane);
+    return {t[k], {b1[k], b2[k]}, {instance[k], primitive[k]}, triangle[k]};
+  }
 };
 
 struct BuildStats {
@@ -52,6 +60,8 @@ class RayTracer {
   bool occluded(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar) const;
   // Closest hits of a packet of coherent rays.
   void intersect_packet(const RayPacket& rays, HitPacket& hits) const;
+  // Any hit in (0, tfar) for each active lane of a packet of coherent rays; inactive lanes report false.
+  void occluded_packet(const RayPacket& rays, std::array<bool, kPacketSize>& blocked) const;
 
   const BuildStats& stats() const { return stats_; }
   const SceneGeometry& geometry() const { return *geometry_; }

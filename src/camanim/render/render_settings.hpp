@@ -99,8 +99,8 @@ struct RenderSettings {
   bool aov_albedo = false;
 
   int samples_per_pixel() const { return spp > 0 ? spp : default_spp(integrator); }
-  // Adaptive sampling applies to the integrators that trace one ray at a time.
-  bool adaptive_sampling() const { return adaptive.enabled && integrator != Integrator::eyelight; }
+  // Adaptive sampling applies to the integrators whose noise it can judge (path, ao).
+  bool adaptive_sampling() const { return adaptive.enabled && (integrator == Integrator::path || integrator == Integrator::ao); }
 };
 
 // The first round's samples: min_spp, or the power of two at or above the

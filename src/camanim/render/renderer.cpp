@@ -14,6 +14,7 @@
 #include "camanim/render/bsdf.hpp"
 #include "camanim/render/integrators.hpp"
 #include "camanim/render/pixel_kernel.hpp"
+#include "camanim/render/preview_blocks.hpp"
 #include "camanim/render/surface.hpp"
 
 namespace camanim {
@@ -156,6 +157,19 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
       const int x_end = std::min(tx + kTileSize, camera.width), y_end = std::min(ty + kTileSize, camera.height);
       if (adaptive) {
         // Colour is done; only the AOVs remain.
+      } else if (settings.integrator == Integrator::preview) {
+        for (int by = ty; by < y_end; by += kBlock)
+          for (int bx = tx; bx < x_end; bx += kBlock) {
+            std::array<render::SampleSums, render::kPacketSize> block;
+            render::shade_preview_block(kernel, bx, by, block);
+            for (int lane = 0; lane < render::kPacketSize; ++lane) {
+              const int x = bx + lane % kBlock, y = by + lane / kBlock;
+              const render::SampleSums& sums = block[static_cast<std::size_t>(lane)];
+              if (x < camera.width && y < camera.height) store(buffer, x, y, sums.mean());
+              rays += sums.rays;
+              nonfinite += sums.nonfinite;
+            }
+          }
       } else if (settings.integrator == Integrator::eyelight) {
         for (int by = ty; by < y_end; by += kBlock)
           for (int bx = tx; bx < x_end; bx += kBlock) {
@@ -202,6 +216,12 @@ glm::vec4 render_pixel(const RenderScene& scene, const FrameCamera& camera, cons
     return {whole.rgba[index], whole.rgba[index + 1], whole.rgba[index + 2], whole.rgba[index + 3]};
   }
   const render::PixelKernel kernel(scene, camera, settings, frame);
+  if (settings.integrator == Integrator::preview) {
+    std::array<render::SampleSums, render::kPacketSize> block;
+    const int bx = x - x % kBlock, by = y - y % kBlock;
+    render::shade_preview_block(kernel, bx, by, block);
+    return block[static_cast<std::size_t>((y - by) * kBlock + (x - bx))].mean();
+  }
   if (settings.integrator == Integrator::eyelight) {
     std::array<glm::vec4, render::kPacketSize> block;
     std::uint64_t rays = 0;

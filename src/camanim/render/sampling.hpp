@@ -89,8 +89,9 @@ float first_of_owen_sobol(std::uint32_t index, std::uint32_t seed);
 // What every sample of one pixel of one frame shares: its scramble hash and the
 // seed of its PCG32 fallback streams (computed once per pixel, not per sample).
 struct PixelSampler {
-  std::uint64_t seed;  // pixel_seed(seed, frame, x, y)
-  std::uint32_t hash;  // scrambles the pixel's Sobol dimensions
+  std::uint64_t seed = 0;  // pixel_seed(seed, frame, x, y)
+  std::uint32_t hash = 0;  // scrambles the pixel's Sobol dimensions
+  PixelSampler() = default;
   PixelSampler(std::uint64_t render_seed, int frame, int x, int y)
       : seed(pixel_seed(render_seed, frame, x, y)), hash(static_cast<std::uint32_t>(seed >> 32)) {}
 };
