@@ -16,6 +16,7 @@
 #include "camanim/base/files.hpp"
 #include "camanim/base/text.hpp"
 #include "camanim/image/canvas.hpp"
+#include "camanim/image/display_quantizer.hpp"
 #include "camanim/image/srgb.hpp"
 
 namespace camanim {
@@ -177,6 +178,20 @@ std::vector<Out> encode_ldr(const std::vector<float>& rgba, std::size_t pixels, 
                             const OutputSettings& settings, bool unassociate, const Canvas* overlay = nullptr) {
   constexpr float kMax = static_cast<float>((1u << (8 * sizeof(Out))) - 1u);
   std::vector<Out> out(pixels * static_cast<std::size_t>(out_channels));
+  if constexpr (sizeof(Out) == 1) {
+    if (!overlay) {  // the common case: the same codes without a pow() per channel
+      const DisplayQuantizer8 quantize(settings.tone_map, settings.exposure_ev);
+      for (std::size_t p = 0; p < pixels; ++p) {
+        const float* in = &rgba[4 * p];
+        const float alpha = std::clamp(in[3], 0.0f, 1.0f);
+        const float scale = unassociate && alpha > 0.0f ? 1.0f / alpha : 1.0f;
+        Out* o = &out[p * static_cast<std::size_t>(out_channels)];
+        for (int c = 0; c < 3; ++c) o[c] = quantize(in[c] * scale);
+        if (out_channels == 4) o[3] = static_cast<Out>(std::lround(alpha * kMax));
+      }
+      return out;
+    }
+  }
   for (std::size_t p = 0; p < pixels; ++p) {
     const float* in = &rgba[4 * p];
     float alpha = std::clamp(in[3], 0.0f, 1.0f);
@@ -307,7 +322,8 @@ float tone_map_value(float exposed, ToneMap tone_map) {
     case ToneMap::aces: {
       // Narkowicz, "ACES Filmic Tone Mapping Curve" (2015), a rational fit of
       // the ACES RRT + sRGB ODT; applied as published, without his 0.6 pre-scale.
-      if (std::isinf(x)) return 1.0f;  // the curve tends to 2.51 / 2.43 > 1
+      // The curve tends to 2.51 / 2.43 > 1, and x * x would overflow to inf / inf.
+      if (!(x < 1e6f)) return 1.0f;
       const float mapped = (x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f);
       return std::clamp(mapped, 0.0f, 1.0f);
     }
@@ -417,6 +433,9 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
   if (alpha) spec.attribute("oiio:UnassociatedAlpha", 1);  // already divided; OIIO must not divide again
   if (format == FrameFormat::jpeg) spec.attribute("Compression", "jpeg:95");
   if (format == FrameFormat::tiff) spec.attribute("compression", "zip");
+  // zlib level 1 (Blender's default PNG compression is 15%, about the same):
+  // frames come out about 6% larger than at zlib's default 6, several times faster.
+  if (format == FrameFormat::png) spec.attribute("png:compressionLevel", 1);
   add_metadata(spec, format, entries);
 
   const fs::path temporary = pending.add(file);
