@@ -7,7 +7,8 @@ packages=(g++ cmake ninja-build pkg-config
           libembree-dev libopenimageio-dev openimageio-tools libglm-dev libtinygltf-dev
           libtbb-dev nlohmann-json3-dev libcli11-dev catch2 fonts-dejavu-core)
 if [[ "${1:-}" == "--with-test-data" ]]; then
-  packages+=(assimp-testmodels python3 python3-jsonschema)
+  # slurm-wlm and munge: the farm tests bring up a private one-node cluster (docs/farm.md).
+  packages+=(assimp-testmodels python3 python3-jsonschema slurm-wlm munge)
 fi
 
 missing=()

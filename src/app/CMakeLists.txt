@@ -1,10 +1,11 @@
 add_executable(camanim)
 target_sources(camanim PRIVATE main.cpp cli_sample.cpp cli_lint.cpp)
 if(CAMANIM_RENDERING)
-  target_sources(camanim PRIVATE cli_info.cpp cli_render.cpp cli_compare.cpp cli_regress.cpp cli_preview.cpp)
+  target_sources(camanim PRIVATE cli_info.cpp cli_shot_options.cpp cli_render.cpp cli_compare.cpp cli_regress.cpp
+                                  cli_preview.cpp cli_status.cpp cli_farm.cpp)
 endif()
 target_include_directories(camanim PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(camanim PRIVATE camanim_core CLI11::CLI11 camanim_warnings)
 if(CAMANIM_RENDERING)
-  target_link_libraries(camanim PRIVATE nlohmann_json::nlohmann_json)  # cli_info.cpp --json
+  target_link_libraries(camanim PRIVATE nlohmann_json::nlohmann_json)  # cli_info.cpp and cli_status.cpp --json
 endif()

@@ -10,7 +10,7 @@
 namespace {
 
 constexpr const char* kExitCodes =
-    "Exit codes: 0 ok, 1 check failed (lint findings, comparison failed), "
+    "Exit codes: 0 ok, 1 check failed (lint findings, comparison failed, shot not complete), "
     "2 bad input or usage, 3 internal error.";
 
 int code(camanim::ExitCode exit_code) { return static_cast<int>(exit_code); }
@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
   camanim::app::add_compare_command(app, action);
   camanim::app::add_regress_command(app, action);
   camanim::app::add_preview_command(app, action);
+  camanim::app::add_status_command(app, action);
+  camanim::app::add_farm_command(app, action);
 
 #endif
 

@@ -142,3 +142,24 @@ if(CAMANIM_RENDERING)
   cli_test(render_environment_missing 2 ONE_LINE STDERR "no_sky.exr" ARGS render scenes/colonnade.glb
            paths/flythrough.json -o "${render_out}/env2_####.png" --frames 30 --environment tests/render/data/no_sky.exr)
 endif()
+
+if(CAMANIM_RENDERING)
+  # Farms (docs/farm.md): status and the Slurm script writer; the farms themselves run in tests/farm/.
+  cli_test(render_claim_help 0 STDOUT "--claim-timeout" ARGS render --help)
+  cli_test(status_help 0 STDOUT "abandoned" ARGS status --help)
+  cli_test(farm_slurm_help 0 STDOUT "--max-parallel" ARGS farm slurm --help)
+  cli_test(farm_no_backend 2 STDERR "camanim: " ARGS farm)
+  cli_test(status_incomplete 1 STDOUT "0 done, 0 stale, 4 missing, 0 claimed, 0 abandoned.*not done: --frames 0-3"
+           ARGS status scenes/colonnade.glb paths/flythrough.json -o "${render_out}/never_####.png" --frames 0-3)
+  cli_test(status_json 1 STDOUT "\"not_done\": \"0-30:10\"" ARGS status scenes/colonnade.glb paths/flythrough.json
+           -o "${render_out}/never_####.png" --frames 0-30:10 --json)
+  cli_test(status_no_placeholder 2 ONE_LINE STDERR "placeholder" ARGS status scenes/colonnade.glb paths/orbit.json
+           -o ${render_out}/frame.png)
+  cli_test(status_bad_path 2 ONE_LINE STDERR "typo.json: keyframes\\[0\\]" ARGS status scenes/colonnade.glb
+           tests/cli/data/typo.json -o "${render_out}/typo_####.png")
+  cli_test(farm_slurm_script 0 STDOUT "wrote .*farm/render.sbatch \\(2 array tasks for 8 of 8 frames\\)" ARGS farm slurm
+           scenes/colonnade.glb paths/flythrough.json -o "${render_out}/farmed/frame_####.png" --frames 0-7 --chunk 4
+           --partition main --time 00:10:00 --integrator preview)
+  cli_test(farm_slurm_bad_partition 2 ONE_LINE STDERR "--partition: 'a b' is not a plain Slurm value" ARGS farm slurm
+           scenes/colonnade.glb paths/flythrough.json -o "${render_out}/farmed/frame_####.png" --partition "a b")
+endif()

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <ostream>
 #include <span>
@@ -32,9 +33,14 @@ struct SequenceReport {
   std::uint64_t rays = 0;
 };
 
-// Renders `frames` in order, hands each frame to every sink, reports progress
-// (when given) and warns on `log` about non-finite samples; then finishes every sink.
+// Decides, just before a frame would render, whether it still should (frame claims).
+using FrameGate = std::function<bool(int frame)>;
+
+// Renders `frames` in order (those `gate` lets through, when given), hands
+// each frame to every sink, reports progress (when given) and warns on `log`
+// about non-finite samples; then finishes every sink.
 SequenceReport render_sequence(const ShotSession& session, std::span<const int> frames,
-                               std::span<FrameSink* const> sinks, ProgressReporter* progress, std::ostream& log);
+                               std::span<FrameSink* const> sinks, ProgressReporter* progress, std::ostream& log,
+                               const FrameGate& gate = {});
 
 }  // namespace camanim

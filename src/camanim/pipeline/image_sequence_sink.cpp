@@ -15,7 +15,7 @@ ImageSequenceSink::ImageSequenceSink(ImageSequenceOptions options) : options_(st
 
 ImageSequenceSink::~ImageSequenceSink() {
   // An exception elsewhere must not leave a write running on a frame being destroyed.
-  if (pending_write_.valid()) pending_write_.wait();
+  wait_for_write();
 }
 
 fs::path ImageSequenceSink::file_of(int frame) const { return frame_output_path(options_.pattern, frame); }
@@ -36,14 +36,21 @@ void ImageSequenceSink::check(const ShotPlan& plan) const {
   }
 }
 
-std::vector<int> ImageSequenceSink::prepare(const ShotSession& session, std::vector<int> frames) const {
-  if (frames.empty()) return frames;
-  create_parent_folders(file_of(frames.front()));
-  if (options_.skip_existing) {
-    const std::string extra = extra_settings();
-    std::erase_if(frames, [&](int frame) { return read_frame_fingerprint(file_of(frame)) == session.fingerprint(frame, extra); });
-  }
+std::vector<int> ImageSequenceSink::pending(const ShotFingerprints& fingerprints, std::vector<int> frames) const {
+  if (options_.skip_existing) std::erase_if(frames, [&](int frame) { return up_to_date(fingerprints, frame); });
   return frames;
+}
+
+void ImageSequenceSink::create_folder(const std::vector<int>& frames) const {
+  if (!frames.empty()) create_parent_folders(file_of(frames.front()));
+}
+
+bool ImageSequenceSink::up_to_date(const ShotFingerprints& fingerprints, int frame) const {
+  return read_frame_fingerprint(file_of(frame)) == fingerprints.of(frame);
+}
+
+void ImageSequenceSink::complete_pending_write() {
+  if (pending_write_.valid()) write_seconds_ += pending_write_.get();
 }
 
 void ImageSequenceSink::consume(const ShotSession& session, const FramePtr& frame) {
@@ -54,18 +61,18 @@ void ImageSequenceSink::consume(const ShotSession& session, const FramePtr& fram
   }
   // The previous frame's file must be complete before this one is handed over, so
   // at most one write overlaps rendering and its errors surface one frame late at most.
-  if (pending_write_.valid()) write_seconds_ += pending_write_.get();
+  complete_pending_write();
   pending_write_ = std::async(std::launch::async, [frame, file = file_of(frame->frame), output = session.plan().spec().output,
                                                    metadata = session.metadata(*frame, extra_settings()),
-                                                   overlay = std::move(overlay)] {
+                                                   overlay = std::move(overlay), written = written_] {
     const auto start = std::chrono::steady_clock::now();
     write_frame(file, frame->image, output, metadata, overlay ? &*overlay : nullptr);
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (written) written(frame->frame);  // at once: a claim must not outlive its frame's rename
+    return seconds;
   });
 }
 
-void ImageSequenceSink::finish() {
-  if (pending_write_.valid()) write_seconds_ += pending_write_.get();
-}
+void ImageSequenceSink::finish() { complete_pending_write(); }
 
 }  // namespace camanim

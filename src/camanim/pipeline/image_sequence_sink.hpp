@@ -5,11 +5,13 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <string>
 #include <vector>
 
 #include "camanim/pipeline/frame_sink.hpp"
+#include "camanim/pipeline/shot_fingerprint.hpp"
 
 namespace camanim {
 
@@ -28,22 +30,35 @@ class ImageSequenceSink final : public FrameSink {
   // Before the scene loads: the pattern, the format and bit depth, and (unless
   // overwriting or skipping) that no frame file exists yet. Throws InputError.
   void check(const ShotPlan& plan) const;
-  // After it loads, before rendering: creates the output folder (OutputError
-  // when it cannot) and returns the frames still to render, dropping those
-  // whose file is up to date under --skip-existing.
-  std::vector<int> prepare(const ShotSession& session, std::vector<int> frames) const;
+  // Before rendering (the scene need not be loaded): the frames still to
+  // render, dropping those whose file is up to date under --skip-existing.
+  std::vector<int> pending(const ShotFingerprints& fingerprints, std::vector<int> frames) const;
+  // Once the inputs have loaded: creates the folder of the frames (OutputError when it cannot).
+  void create_folder(const std::vector<int>& frames) const;
+  // Whether `frame`'s file exists with the fingerprint it would have now.
+  bool up_to_date(const ShotFingerprints& fingerprints, int frame) const;
+  // Called with each frame number once its file is complete (right after the
+  // rename, on the writing thread).
+  void on_written(std::function<void(int frame)> callback) { written_ = std::move(callback); }
+  // Waits for a write in flight without reporting its errors (for destructors).
+  void wait_for_write() const noexcept {
+    if (pending_write_.valid()) pending_write_.wait();
+  }
 
   void consume(const ShotSession& session, const FramePtr& frame) override;
   void finish() override;
 
   std::filesystem::path file_of(int frame) const;
   double write_seconds() const { return write_seconds_; }
+  // What this sink changes about a frame, for its fingerprint ("overlay=path").
+  std::string extra_settings() const;
 
  private:
-  std::string extra_settings() const;
+  void complete_pending_write();
 
   ImageSequenceOptions options_;
   std::future<double> pending_write_;  // at most one write overlaps rendering
+  std::function<void(int frame)> written_;
   double write_seconds_ = 0.0;
 };
 

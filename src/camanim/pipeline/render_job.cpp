@@ -1,8 +1,13 @@
-// The render run: plan -> check outputs -> session (scene and BVH once) ->
-// frames still to render -> render_sequence into the image sink.
+// The render run: plan -> check outputs -> frames still to render -> session
+// (scene and BVH once) -> render_sequence into the image sink, each frame
+// claimed first when the job shares its frames with other workers.
 #include "camanim/pipeline/render_job.hpp"
 
 #include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <mutex>
 
 #include "camanim/base/errors.hpp"
 #include "camanim/base/text.hpp"
@@ -28,7 +33,70 @@ void print_pixels(const ShotSession& session, std::pair<int, int> pixel, std::os
   }
 }
 
+// Claims frames just before they render and releases each once its file is
+// written, so the claim covers exactly the time another worker must keep off.
+class ClaimGate {
+ public:
+  ClaimGate(double timeout_seconds, ImageSequenceSink& images, const ShotFingerprints& fingerprints, RenderReport& report,
+            std::ostream& log)
+      : claims_(timeout_seconds), images_(images), fingerprints_(fingerprints), report_(report), log_(log) {
+    images_.on_written([this](int frame) {
+      const std::lock_guard lock(mutex_);
+      held_.erase(frame);
+    });
+  }
+  // A write still in flight calls back into this gate: it must end first.
+  ~ClaimGate() {
+    images_.wait_for_write();
+    images_.on_written({});
+  }
+  ClaimGate(const ClaimGate&) = delete;
+  ClaimGate& operator=(const ClaimGate&) = delete;
+
+  bool operator()(int frame) {
+    ClaimAttempt attempt = claims_.try_claim(images_.file_of(frame));
+    if (!attempt.held) {
+      ++report_.frames_claimed_elsewhere;
+      log_ << "camanim: " << frame_label(frame) << ": claimed by " << (attempt.other ? describe(*attempt.other) : "another worker")
+           << "; left to it\n";
+      return false;
+    }
+    if (attempt.taken_over) {
+      ++report_.claims_taken_over;
+      log_ << "camanim: " << frame_label(frame) << ": taking over from " << describe(*attempt.taken_over) << " ("
+           << attempt.taken_over->why_abandoned << ")\n";
+    }
+    // Another worker may have finished it between the first look and the claim.
+    if (images_.up_to_date(fingerprints_, frame)) {
+      ++report_.frames_skipped;
+      return false;
+    }
+    const std::lock_guard lock(mutex_);
+    held_.emplace(frame, std::move(attempt.held));
+    return true;
+  }
+
+ private:
+  static std::string describe(const ClaimInfo& claim) {
+    return claim.owner.name() + " since " + format_utc_time(claim.owner.since_unix);
+  }
+
+  FrameClaims claims_;
+  ImageSequenceSink& images_;
+  const ShotFingerprints& fingerprints_;
+  RenderReport& report_;
+  std::ostream& log_;
+  std::mutex mutex_;                                 // held_ is released from the writing thread
+  std::map<int, std::unique_ptr<HeldClaim>> held_;  // destroyed before claims_
+};
+
 }  // namespace
+
+std::string frame_label(int frame) {
+  char text[32];
+  std::snprintf(text, sizeof text, "frame %04d", frame);
+  return text;
+}
 
 RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is_terminal, std::ostream& out) {
   const auto start = Clock::now();
@@ -37,36 +105,50 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   // Everything that can be checked without the scene is checked first.
   ShotPlan plan(job.shot);
   log_warnings(plan.path().warnings, log);
-  ImageSequenceSink images(job.output);
+  ImageSequenceOptions output = job.output;
+  if (job.claim) output.skip_existing = true;
+  ImageSequenceSink images(output);
   if (job.pixel) {
     const auto [x, y] = *job.pixel;
     if (x < 0 || x >= plan.width() || y < 0 || y >= plan.height())
       throw InputError(located_message("", "--pixel", "outside the " + std::to_string(plan.width()) + "x" +
                                                           std::to_string(plan.height()) + " frame"));
-  } else {
-    images.check(plan);
+    SceneLibrary library;
+    const ShotSession session(std::move(plan), library, log);
+    print_pixels(session, *job.pixel, out);
+    report.total_seconds = seconds_since(start);
+    return report;
+  }
+  images.check(plan);
+
+  // Up-to-date frames are set aside before the scene loads: a finished shot costs no load.
+  const std::vector<int> frames = plan.frames();
+  const std::vector<int> pending = images.pending(ShotFingerprints(plan, images.extra_settings()), frames);
+  report.frames_skipped = static_cast<int>(frames.size() - pending.size());
+  if (report.frames_skipped > 0)
+    log << "camanim: keeping " << report.frames_skipped << " of " << frames.size()
+        << " frames that are up to date (--skip-existing)\n";
+  if (pending.empty()) {
+    report.total_seconds = seconds_since(start);
+    return report;
   }
 
   SceneLibrary library;
   const ShotSession session(std::move(plan), library, log);
   report.load_seconds = session.scene().load_seconds;
   report.build_seconds = session.scene().build_seconds;
-  if (job.pixel) {
-    print_pixels(session, *job.pixel, out);
-    report.total_seconds = seconds_since(start);
-    return report;
-  }
+  images.create_folder(pending);  // only now: a scene that fails to load leaves no folder behind
+  const ShotFingerprints fingerprints(session.plan(), images.extra_settings(), session.scene().content_hash);
+  std::optional<ClaimGate> gate;
+  if (job.claim) gate.emplace(job.claim_timeout_seconds, images, fingerprints, report, log);
 
-  const std::vector<int>& frames = session.plan().frames();
-  const std::vector<int> pending = images.prepare(session, frames);
-  report.frames_skipped = static_cast<int>(frames.size() - pending.size());
-  if (report.frames_skipped > 0)
-    log << "camanim: keeping " << report.frames_skipped << " of " << frames.size()
-        << " frames that are up to date (--skip-existing)\n";
   ProgressReporter progress(static_cast<int>(pending.size()), log, log_is_terminal);
   FrameSink* const sinks[] = {&images};
-  const SequenceReport rendered = render_sequence(session, pending, sinks, &progress, log);
-  if (!pending.empty()) progress.finish();
+  const SequenceReport rendered =
+      render_sequence(session, pending, sinks, &progress, log, gate ? FrameGate(std::ref(*gate)) : FrameGate());
+  if (rendered.frames_rendered > 0) progress.finish();
+  if (report.frames_claimed_elsewhere > 0)
+    log << "camanim: left " << report.frames_claimed_elsewhere << " frames to the other workers that claimed them\n";
   report.frames_rendered = rendered.frames_rendered;
   report.render_seconds = rendered.render_seconds;
   report.rays = rendered.rays;

@@ -2,8 +2,8 @@
 
 #include <chrono>
 
-#include "camanim/base/hash.hpp"
 #include "camanim/image/float_image.hpp"
+#include "camanim/pipeline/shot_fingerprint.hpp"
 #include "camanim/scene/gltf_loader.hpp"
 
 namespace camanim {
@@ -26,12 +26,8 @@ LoadedScene SceneLibrary::get(const ShotSpec& spec, std::ostream& log) {
     GltfLoadOptions options;
     options.scene_index = spec.scene_index;
     options.lenient = spec.lenient;
-    SceneEntry entry{std::make_unique<Scene>(load_gltf(spec.scene_file, options)), {}};
+    SceneEntry entry{std::make_unique<Scene>(load_gltf(spec.scene_file, options))};
     for (const std::string& warning : entry.scene->warnings) log << "camanim: warning: " << warning << '\n';
-    Hasher content;
-    content.add_file(spec.scene_file);
-    content.add(std::to_string(spec.scene_index));
-    entry.content_hash = content.hex();
     scene = scenes_.emplace(scene_key, std::move(entry)).first;
   }
 
@@ -42,15 +38,12 @@ LoadedScene SceneLibrary::get(const ShotSpec& spec, std::ostream& log) {
   auto built = render_scenes_.find(render_key);
   if (built == render_scenes_.end()) {
     FloatImage environment_map;
-    Hasher content;
-    content.add(scene->second.content_hash);
-    if (has_map) {
-      environment_map = read_float_image(lighting.environment.map);
-      content.add_file(lighting.environment.map);
-    }
+    if (has_map) environment_map = read_float_image(lighting.environment.map);
+    // The same hash ShotFingerprints computes without loading anything.
+    std::string content_hash = shot_content_hash(spec);
     loaded.load_seconds = seconds_since(load_start);
     const auto build_start = Clock::now();
-    RenderEntry entry{std::make_unique<RenderScene>(*scene->second.scene, lighting, std::move(environment_map)), content.hex()};
+    RenderEntry entry{std::make_unique<RenderScene>(*scene->second.scene, lighting, std::move(environment_map)), std::move(content_hash)};
     loaded.build_seconds = seconds_since(build_start);
     built = render_scenes_.emplace(render_key, std::move(entry)).first;
   }

@@ -41,7 +41,6 @@ class SceneLibrary {
  private:
   struct SceneEntry {
     std::unique_ptr<Scene> scene;
-    std::string content_hash;
   };
   struct RenderEntry {
     std::unique_ptr<RenderScene> render_scene;

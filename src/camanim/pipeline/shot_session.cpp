@@ -1,19 +1,10 @@
 #include "camanim/pipeline/shot_session.hpp"
 
-#include <bit>
-
-#include "camanim/base/hash.hpp"
-#include "camanim/base/text.hpp"
+#include "camanim/pipeline/shot_fingerprint.hpp"
 
 namespace camanim {
 
 namespace {
-
-RenderSettings effective_settings(const ShotSpec& spec) {
-  RenderSettings settings = spec.settings;
-  settings.transparent_background = spec.output.write_alpha;
-  return settings;
-}
 
 // The mean of the batches (colour and alpha, no AOVs): the frame's best estimate.
 FrameBuffer mean_of_batches(const std::vector<FrameBuffer>& batches) {
@@ -25,22 +16,6 @@ FrameBuffer mean_of_batches(const std::vector<FrameBuffer>& batches) {
     for (std::size_t i = 0; i < mean.rgba.size(); ++i) mean.rgba[i] += batch.rgba[i];
   for (float& value : mean.rgba) value /= static_cast<float>(batches.size());
   return mean;
-}
-
-// Every double of the camera, bit for bit: two cameras hash equal only when they generate the same rays.
-void add_camera(Hasher& hasher, const FrameCamera& camera) {
-  std::string bits;
-  const auto add = [&bits](double value) {
-    const auto word = std::bit_cast<std::uint64_t>(value);
-    for (int shift = 0; shift < 64; shift += 8) bits += static_cast<char>((word >> shift) & 0xffU);
-  };
-  add(static_cast<double>(camera.projection == Projection::perspective ? 0 : 1));
-  for (const glm::dvec3& v : {camera.origin, camera.right, camera.up, camera.forward})
-    for (int i = 0; i < 3; ++i) add(v[i]);
-  for (const double value : {static_cast<double>(camera.width), static_cast<double>(camera.height), camera.tan_half_vfov,
-                             camera.half_height, camera.aperture_radius, camera.focus_distance})
-    add(value);
-  hasher.add(bits);
 }
 
 }  // namespace
@@ -57,7 +32,7 @@ ShotSession::ShotSession(ShotPlan plan, SceneLibrary& library, std::ostream& log
     : plan_(std::move(plan)),
       thread_limit_(plan_.spec().threads),
       scene_(library.get(plan_.spec(), log)),
-      settings_(effective_settings(plan_.spec())) {}
+      settings_(effective_render_settings(plan_.spec())) {}
 
 RenderedFrame ShotSession::render(int frame, std::uint64_t seed) const {
   RenderedFrame result;
@@ -93,25 +68,10 @@ glm::vec4 ShotSession::render_pixel(int frame, int x, int y) const {
   return camanim::render_pixel(render_scene(), plan_.camera(frame), settings_, frame, x, y);
 }
 
-std::string ShotSession::settings_text(std::string_view extra) const {
-  const ShotSpec& spec = plan_.spec();
-  KeyValueText text;
-  text.append(describe_render_settings(settings_))
-      .append(describe_output_settings(spec.output))
-      .add("resolution", std::to_string(plan_.width()) + "x" + std::to_string(plan_.height()))
-      .add("scene_index", std::to_string(spec.scene_index));
-  if (spec.batches > 1) text.add("batches", std::to_string(spec.batches));
-  return text.append(extra).add("version", CAMANIM_VERSION).str();
-}
+std::string ShotSession::settings_text(std::string_view extra) const { return shot_settings_text(plan_, extra); }
 
 std::string ShotSession::fingerprint(int frame, std::string_view extra) const {
-  Hasher hasher;
-  hasher.add("camanim frame fingerprint 2");
-  hasher.add(scene_.content_hash);
-  hasher.add(settings_text(extra));
-  hasher.add(std::to_string(frame));  // the random streams
-  add_camera(hasher, plan_.camera(frame));
-  return hasher.hex();
+  return frame_fingerprint(plan_, scene_.content_hash, frame, extra);
 }
 
 FrameMetadata ShotSession::metadata(const RenderedFrame& frame, std::string_view extra) const {

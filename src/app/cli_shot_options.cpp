@@ -1,0 +1,174 @@
+#include "app/cli_shot_options.hpp"
+
+#include <set>
+#include <sstream>
+
+#include "camanim/base/errors.hpp"
+
+namespace camanim::app {
+
+namespace {
+
+
+std::string names(const auto& table) {
+  std::string text;
+  for (const auto& info : table) text += (text.empty() ? "" : "|") + std::string(info.name);
+  return text;
+}
+
+std::string integrator_help() {
+  std::string text = "Integrator:";
+  for (const IntegratorInfo& info : kIntegrators)
+    text += "\n  " + std::string(info.name) + " (default spp " + std::to_string(info.default_spp) + "): " +
+            std::string(info.help);
+  return text;
+}
+
+std::vector<std::string> name_list(const auto& table) {
+  std::vector<std::string> list;
+  for (const auto& info : table) list.emplace_back(info.name);
+  return list;
+}
+
+std::pair<int, int> parse_pair(const std::string& text, char separator, const std::string& option) {
+  std::istringstream stream(text);
+  int a = 0, b = 0;
+  char sep = 0;
+  std::string rest;
+  if (!(stream >> a >> sep >> b) || sep != separator || (stream >> rest))
+    throw InputError(located_message("", option, "expected A" + std::string(1, separator) + "B, got '" + text + "'"));
+  return {a, b};
+}
+
+}  // namespace
+
+void apply_shot_options(ShotOptions& o) {
+  ShotSpec& shot = o.job.shot;
+  if (!o.resolution.empty()) {
+    const auto [w, h] = parse_pair(o.resolution, 'x', "--resolution");
+    shot.width = w;
+    shot.height = h;
+  }
+  shot.settings.integrator = *parse_integrator(o.integrator);
+  shot.output.tone_map = *parse_tone_map(o.tone_map);
+  std::istringstream aovs(o.aovs);
+  for (std::string aov; std::getline(aovs, aov, ',');) {
+    if (aov == "depth") shot.settings.aov_depth = true;
+    else if (aov == "normal") shot.settings.aov_normal = true;
+    else if (aov == "albedo") shot.settings.aov_albedo = true;
+    else if (aov == "alpha") shot.output.write_alpha = true;
+    else if (!aov.empty())
+      throw InputError(located_message("", "--aov", "unknown '" + aov + "' (expected depth, normal, albedo, alpha)"));
+  }
+  EnvironmentSettings& environment = shot.settings.lighting.environment;
+  environment = environment_from_text(o.environment, environment);
+  if (!o.environment_color.empty()) {
+    if (o.environment_color.size() != 3) throw InputError(located_message("", "--environment-color", "expected R,G,B"));
+    environment.color = {o.environment_color[0], o.environment_color[1], o.environment_color[2]};
+  }
+  if (o.max_spp > 0) {
+    if (shot.settings.spp > 0 && shot.settings.spp != o.max_spp)
+      throw InputError(located_message("", "--max-spp", "differs from --spp; give one of them"));
+    shot.settings.spp = o.max_spp;
+  }
+  const AdaptiveSettings& adaptive = shot.settings.adaptive;
+  if (!adaptive.enabled && (adaptive.min_spp > 0 || adaptive.time_limit > 0.0 || o.max_spp > 0))
+    throw InputError(located_message("", adaptive.min_spp > 0 ? "--min-spp" : o.max_spp > 0 ? "--max-spp" : "--time-limit",
+                                     "only applies with --adaptive"));
+  if (!o.pixel.empty()) o.job.pixel = parse_pair(o.pixel, ',', "--pixel");
+  o.job.output.overlay_path = o.overlay == "path";
+}
+
+
+void add_shot_options(CLI::App* command, ShotOptions& options) {
+  ShotOptions* const o = &options;
+  RenderJob& job = options.job;
+  ShotSpec& shot = job.shot;
+  const std::vector<CLI::Option*> before = command->get_options();
+  const std::set<const CLI::Option*> existing(before.begin(), before.end());
+  command->add_option("SCENE", shot.scene_file, "glTF 2.0 scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
+  command->add_option("PATH", shot.path_file, "Camera path file (JSON)")->required()->check(CLI::ExistingFile);
+  command->add_option("-o,--output", job.output.pattern,
+                      "Output pattern with #### or %04d for the frame number; the extension picks the format "
+                      "(png, exr, jpg, tif)")
+      ->required();
+  command->add_option("--frames", shot.frames, "Frames to render, e.g. 0-100,120,200-300:5 (default: all; frames count from 0)");
+  command->add_option("--resolution", o->resolution, "WxH (default: the path's resolution)");
+  command->add_option("--integrator", o->integrator, integrator_help())
+      ->check(CLI::IsMember(name_list(kIntegrators)))
+      ->capture_default_str();
+  command->add_option("--spp", shot.settings.spp, "Samples per pixel (default: per integrator)")->check(CLI::Range(1, 1 << 20));
+  command->add_flag("--adaptive", shot.settings.adaptive.enabled,
+                    "Adaptive sampling (path, preview, ao): pixels stop once their relative error is below "
+                    "--noise-threshold; --spp (or --max-spp) is then the most a pixel takes; writes a sample-count AOV");
+  command->add_option("--noise-threshold", shot.settings.adaptive.noise_threshold,
+                      "Adaptive sampling: relative standard error at which a pixel stops")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->capture_default_str();
+  command->add_option("--min-spp", shot.settings.adaptive.min_spp,
+                      "Adaptive sampling: samples every pixel takes first (default: the power of two >= sqrt(max))")
+      ->check(CLI::Range(1, 1 << 20));
+  command->add_option("--max-spp", o->max_spp, "Adaptive sampling: the most samples a pixel takes (the same as --spp)")
+      ->check(CLI::Range(1, 1 << 20));
+  command->add_option("--time-limit", shot.settings.adaptive.time_limit,
+                      "Adaptive sampling: seconds per frame after which no new round starts (pixels then depend on "
+                      "the machine's speed)")
+      ->check(CLI::Range(0.0, 1e9));
+  command->add_option("--max-bounces", shot.settings.max_bounces, "Path tracing: scattering events per path")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  command->add_option("--threads", shot.threads, "Worker threads (0 = all cores); never changes the pixels")
+      ->check(CLI::Range(0, 4096))
+      ->capture_default_str();
+  command->add_option("--seed", shot.settings.seed, "Random seed")->capture_default_str();
+  command->add_option("--aov", o->aovs, "Extra outputs: depth,normal,albedo,alpha (EXR channels, or .<aov>.exr files)");
+  command->add_option("--tonemap", o->tone_map, "Tone map for 8/16-bit outputs: " + names(kToneMaps))
+      ->check(CLI::IsMember(name_list(kToneMaps)))
+      ->capture_default_str();
+  command->add_option("--exposure", shot.output.exposure_ev, "Exposure in stops (EV)")->capture_default_str();
+  command->add_option("--bits", shot.output.bits, "Bits per channel: png/tif 8 or 16, exr 16 (half) or 32 (float)");
+  command->add_option("--environment", o->environment, "sky, constant, or an equirectangular HDR/EXR file")
+      ->capture_default_str();
+  command->add_option("--environment-color", o->environment_color, "R,G,B tint (linear)")->delimiter(',');
+  command->add_option("--environment-intensity", shot.settings.lighting.environment.intensity, "Environment multiplier")
+      ->capture_default_str();
+  command->add_option("--environment-rotation", shot.settings.lighting.environment.rotation_degrees, "Degrees about +Y");
+  command->add_flag("!--no-default-sun", shot.settings.lighting.default_sun, "Do not add a sun to scenes without lights");
+  command->add_option("--clamp", shot.settings.clamp_indirect, "Largest indirect contribution per path, as in Cycles (0 = off)")
+      ->capture_default_str();
+  command->add_option("--ao-distance", shot.settings.ao_distance, "Occlusion reach in scene units (default 10% of the scene)");
+  command->add_option("--scene", shot.scene_index, "glTF scene index (default: the file's default scene)");
+  command->add_flag("--lenient", shot.lenient, "Render with missing textures (warn instead of failing)");
+  command->add_option("--overlay", o->overlay,
+                      "path: draw the upcoming path, the next keys and a frame/time stamp into the frames (review copies)")
+      ->check(CLI::IsMember({"path"}));
+  for (CLI::Option* option : command->get_options())
+    if (!existing.contains(option)) option->group(kShotOptionsGroup);
+}
+
+void add_claim_timeout_option(CLI::App* command, double& seconds) {
+  command->add_option("--claim-timeout", seconds,
+                      "Seconds without a heartbeat after which a frame's claim counts as abandoned and may be taken "
+                      "over (claims are refreshed every timeout/6 s, at most every 30 s; a claim of a process that is "
+                      "gone from this host is abandoned at once)")
+      ->check(CLI::Range(1.0, 1e7))
+      ->capture_default_str();
+}
+
+std::vector<std::string> given_shot_arguments(const CLI::App& command) {
+  std::vector<std::string> positionals, named;
+  for (const CLI::Option* option : command.get_options()) {
+    if (option->get_group() != kShotOptionsGroup || option->count() == 0) continue;
+    if (option->get_positional() && !option->nonpositional()) {
+      for (const std::string& value : option->results()) positionals.push_back(value);
+    } else if (option->get_expected_max() == 0) {  // a flag
+      for (std::size_t i = 0; i < option->count(); ++i) named.push_back(option->get_name());
+    } else {
+      for (const std::string& value : option->results()) named.push_back(option->get_name() + "=" + value);
+    }
+  }
+  positionals.insert(positionals.end(), named.begin(), named.end());
+  return positionals;
+}
+
+}  // namespace camanim::app

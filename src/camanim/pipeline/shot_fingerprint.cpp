@@ -1,0 +1,74 @@
+#include "camanim/pipeline/shot_fingerprint.hpp"
+
+#include <bit>
+
+#include "camanim/base/hash.hpp"
+#include "camanim/base/text.hpp"
+
+namespace camanim {
+
+namespace {
+
+// Every double of the camera, bit for bit: two cameras hash equal only when they generate the same rays.
+void add_camera(Hasher& hasher, const FrameCamera& camera) {
+  std::string bits;
+  const auto add = [&bits](double value) {
+    const auto word = std::bit_cast<std::uint64_t>(value);
+    for (int shift = 0; shift < 64; shift += 8) bits += static_cast<char>((word >> shift) & 0xffU);
+  };
+  add(static_cast<double>(camera.projection == Projection::perspective ? 0 : 1));
+  for (const glm::dvec3& v : {camera.origin, camera.right, camera.up, camera.forward})
+    for (int i = 0; i < 3; ++i) add(v[i]);
+  for (const double value : {static_cast<double>(camera.width), static_cast<double>(camera.height), camera.tan_half_vfov,
+                             camera.half_height, camera.aperture_radius, camera.focus_distance})
+    add(value);
+  hasher.add(bits);
+}
+
+}  // namespace
+
+std::string shot_content_hash(const ShotSpec& spec) {
+  Hasher scene;
+  scene.add_file(spec.scene_file);
+  scene.add(std::to_string(spec.scene_index));
+  Hasher content;
+  content.add(scene.hex());
+  const EnvironmentSettings& environment = spec.settings.lighting.environment;
+  if (environment.kind == EnvironmentKind::map) content.add_file(environment.map);
+  return content.hex();
+}
+
+RenderSettings effective_render_settings(const ShotSpec& spec) {
+  RenderSettings settings = spec.settings;
+  settings.transparent_background = spec.output.write_alpha;
+  return settings;
+}
+
+std::string shot_settings_text(const ShotPlan& plan, std::string_view extra) {
+  const ShotSpec& spec = plan.spec();
+  KeyValueText text;
+  text.append(describe_render_settings(effective_render_settings(spec)))
+      .append(describe_output_settings(spec.output))
+      .add("resolution", std::to_string(plan.width()) + "x" + std::to_string(plan.height()))
+      .add("scene_index", std::to_string(spec.scene_index));
+  if (spec.batches > 1) text.add("batches", std::to_string(spec.batches));
+  return text.append(extra).add("version", CAMANIM_VERSION).str();
+}
+
+std::string frame_fingerprint(const ShotPlan& plan, std::string_view content_hash, int frame, std::string_view extra) {
+  Hasher hasher;
+  hasher.add("camanim frame fingerprint 2");
+  hasher.add(content_hash);
+  hasher.add(shot_settings_text(plan, extra));
+  hasher.add(std::to_string(frame));  // the random streams
+  add_camera(hasher, plan.camera(frame));
+  return hasher.hex();
+}
+
+ShotFingerprints::ShotFingerprints(const ShotPlan& plan, std::string extra)
+    : ShotFingerprints(plan, std::move(extra), shot_content_hash(plan.spec())) {}
+
+ShotFingerprints::ShotFingerprints(const ShotPlan& plan, std::string extra, std::string content_hash)
+    : plan_(plan), extra_(std::move(extra)), content_hash_(std::move(content_hash)) {}
+
+}  // namespace camanim
