@@ -1,6 +1,7 @@
 # A worker killed with SIGKILL in the middle of a frame leaves no frame file,
 # only its claim; `status` reports the claim abandoned (its process is gone),
-# and the next worker takes it over and completes the shot.
+# and the next worker takes it over and completes the shot. A worker stopped
+# with SIGTERM (scancel, shutdown) removes its claim as it ends.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 shot=(scenes/colonnade.glb paths/flythrough.json --frames 0-1 --resolution 96x54 --integrator path --spp 32 --threads 1)
 out="$work/shot/frame_####.png"
@@ -32,4 +33,16 @@ grep -q "frame 0000: taking over from .*:$victim .*process $victim is gone" "$wo
 [[ $(renders_of 0 "$work/taker.log") -eq 1 ]] || fail "frame 0 was not rendered by the second worker"
 no_claims_left "$work/shot"
 "$camanim" status "${shot[@]}" -o "$out" > /dev/null || fail "the shot is not complete after the takeover"
-echo "ok: the killed worker's claim was taken over and the shot completed"
+
+"$camanim" render "${shot[@]}" -o "$work/terminated/frame_####.png" --claim > "$work/terminated.log" 2>&1 &
+stopped=$!
+for _ in $(seq 1 600); do
+  [[ -e $work/terminated/frame_0000.png.claim ]] && break
+  sleep 0.05
+done
+[[ -e $work/terminated/frame_0000.png.claim ]] || fail "the worker never claimed frame 0: $(cat "$work/terminated.log")"
+kill -TERM "$stopped"
+wait "$stopped" 2>/dev/null || true
+[[ ! -e $work/terminated/frame_0000.png ]] || fail "frame 0 was finished before SIGTERM; make it slower"
+no_claims_left "$work/terminated"
+echo "ok: the killed worker's claim was taken over and the shot completed; SIGTERM left no claim"

@@ -125,6 +125,63 @@ bool create_exclusively(const fs::path& file, const std::string& contents, const
   return created;
 }
 
+// Claims removed when the process is told to stop (SIGTERM from scancel or a
+// shutdown, SIGINT, SIGHUP), so other workers need not wait for the timeout.
+// A signal handler can only reach static storage, hence this one process-wide
+// table; it holds fixed-size copies of the paths and is used with atomics only.
+class ClaimsOnSignal {
+ public:
+  static ClaimsOnSignal& instance() {
+    static ClaimsOnSignal table;
+    return table;
+  }
+  // Installs the handlers once, for signals nobody else handles.
+  void install() {
+    if (installed_.exchange(true)) return;
+    for (const int signal_number : {SIGTERM, SIGINT, SIGHUP}) {
+      struct sigaction current {};
+      if (::sigaction(signal_number, nullptr, &current) != 0 || current.sa_handler != SIG_DFL) continue;
+      struct sigaction action {};
+      action.sa_handler = &ClaimsOnSignal::on_signal;
+      sigemptyset(&action.sa_mask);
+      ::sigaction(signal_number, &action, nullptr);
+    }
+  }
+  void add(const fs::path& file) {
+    const std::string& text = file.native();
+    if (text.size() >= kPathBytes) return;  // such a claim waits for its timeout
+    for (Slot& slot : slots_) {
+      bool expected = false;
+      if (!slot.busy.compare_exchange_strong(expected, true)) continue;
+      std::memcpy(slot.path, text.c_str(), text.size() + 1);
+      slot.armed.store(true);
+      return;
+    }
+  }
+  void remove(const fs::path& file) {
+    for (Slot& slot : slots_)
+      if (slot.armed.load() && file.native() == slot.path) {
+        slot.armed.store(false);
+        slot.busy.store(false);
+      }
+  }
+
+ private:
+  static constexpr std::size_t kPathBytes = 4096;
+  struct Slot {
+    std::atomic<bool> busy{false}, armed{false};
+    char path[kPathBytes] = {};
+  };
+  static void on_signal(int signal_number) {
+    for (Slot& slot : instance().slots_)
+      if (slot.armed.load()) ::unlink(slot.path);
+    ::signal(signal_number, SIG_DFL);
+    ::raise(signal_number);
+  }
+  std::atomic<bool> installed_{false};
+  Slot slots_[16];  // a worker holds one or two claims at a time
+};
+
 }  // namespace
 
 ClaimOwner current_claim_owner() {
@@ -184,7 +241,9 @@ HeldClaim::HeldClaim(FrameClaims& claims, fs::path frame_file, fs::path file, in
 HeldClaim::~HeldClaim() { claims_.release(frame_file_, file_, generation_); }
 
 FrameClaims::FrameClaims(double timeout_seconds)
-    : timeout_seconds_(timeout_seconds), owner_(current_claim_owner()), heartbeat_([this] { heartbeat_loop(); }) {}
+    : timeout_seconds_(timeout_seconds), owner_(current_claim_owner()), heartbeat_([this] { heartbeat_loop(); }) {
+  ClaimsOnSignal::instance().install();
+}
 
 FrameClaims::~FrameClaims() {
   {
@@ -214,6 +273,7 @@ ClaimAttempt FrameClaims::try_claim(const fs::path& frame_file) {
       {
         const std::lock_guard lock(mutex_);
         held_.insert(file);
+        ClaimsOnSignal::instance().add(file);
       }
       attempt.held.reset(new HeldClaim(*this, frame_file, file, generation));
       attempt.taken_over = current;
@@ -228,6 +288,7 @@ void FrameClaims::release(const fs::path& frame_file, const fs::path& file, int 
   {
     const std::lock_guard lock(mutex_);
     held_.erase(file);
+    ClaimsOnSignal::instance().remove(file);
   }
   // Abandoned generations first, our own last: a reader never sees the frame unclaimed while an older claim stands.
   std::error_code ignored;

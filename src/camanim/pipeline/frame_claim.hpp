@@ -9,6 +9,8 @@
 // whose heartbeat (its modification time) is older than the timeout, or whose
 // process is gone (same host), is abandoned; taking it over creates the next
 // generation (frame_0007.png.claim.1), which again only one worker can create.
+// A worker stopped by SIGTERM, SIGINT or SIGHUP removes its claims as it ends;
+// only SIGKILL or a lost machine leaves them for the timeout.
 #pragma once
 
 #include <condition_variable>
