@@ -5,10 +5,24 @@ set -euo pipefail
 
 packages=(g++ cmake ninja-build pkg-config
           libembree-dev libopenimageio-dev openimageio-tools libglm-dev libtinygltf-dev
-          libtbb-dev nlohmann-json3-dev libcli11-dev catch2 fonts-dejavu-core)
+          libtbb-dev nlohmann-json3-dev libcli11-dev catch2 fonts-dejavu-core ffmpeg)
 if [[ "${1:-}" == "--with-test-data" ]]; then
   packages+=(assimp-testmodels python3 python3-jsonschema)
+  # npm for the Khronos glTF Validator (below); a node from elsewhere already brings its own npm.
+  if ! command -v npm >/dev/null; then packages+=(npm); fi
 fi
+
+# The Khronos glTF Validator for the export tests, from the npm registry, pinned in
+# tools/validator/package.json; installed here, never while the tests run.
+install_validator() {
+  local root validator_dir
+  root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+  validator_dir="$root/tools/validator"
+  if [[ ! -d "$validator_dir/node_modules/gltf-validator" ]]; then
+    echo "camanim: installing gltf-validator (npm) into tools/validator" >&2
+    npm install --prefix "$validator_dir" --no-audit --no-fund --silent >/dev/null
+  fi
+}
 
 missing=()
 for package in "${packages[@]}"; do
@@ -17,6 +31,7 @@ for package in "${packages[@]}"; do
   fi
 done
 if ((${#missing[@]} == 0)); then
+  if [[ "${1:-}" == "--with-test-data" ]]; then install_validator; fi
   exit 0
 fi
 
@@ -27,3 +42,4 @@ if [[ $(id -u) -ne 0 ]]; then
 fi
 "${sudo_cmd[@]}" apt-get update -qq
 DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+if [[ "${1:-}" == "--with-test-data" ]]; then install_validator; fi

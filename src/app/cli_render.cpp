@@ -38,6 +38,9 @@ struct RenderOptions {
   std::string pixel;
   std::string overlay;
   int max_spp = 0;
+  std::filesystem::path video_file;
+  std::string video_codec;
+  VideoOptions video;
 };
 
 std::vector<std::string> name_list(const auto& table) {
@@ -91,6 +94,14 @@ void apply_options(RenderOptions& o) {
                                      "only applies with --adaptive"));
   if (!o.pixel.empty()) o.job.pixel = parse_pair(o.pixel, ',', "--pixel");
   o.job.output.overlay_path = o.overlay == "path";
+  if (!o.video_file.empty()) {
+    o.video.output = o.video_file;
+    o.video.overwrite = o.job.output.overwrite || o.job.output.skip_existing;  // the video follows its frames
+    apply_video_codec(o.video, o.video_codec);
+    o.job.video = o.video;
+  } else if (!o.video_codec.empty() || o.video.crf) {
+    throw InputError(located_message("", o.video.crf ? "--crf" : "--codec", "only applies with --video"));
+  }
 }
 
 }  // namespace
@@ -159,6 +170,10 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   command->add_option("--overlay", o->overlay,
                       "path: draw the upcoming path, the next keys and a frame/time stamp into the frames (review copies)")
       ->check(CLI::IsMember({"path"}));
+  command->add_option("--video", o->video_file,
+                      "Also encode the frames into this video (.mp4, .mov, .mkv, .webm) with ffmpeg once every frame "
+                      "of the list is on disk, at the path's fps (see camanim encode)");
+  add_video_options(*command, o->video, o->video_codec);
   command->add_option("--pixel", o->pixel, "X,Y: print this pixel's value for each frame instead of writing files");
   command->footer(
       "Frames are written atomically with the camera pose and a settings fingerprint in the header. "

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -13,13 +14,26 @@ using CommandAction = std::function<int()>;
 
 void add_sample_command(CLI::App& app, CommandAction& action);
 void add_lint_command(CLI::App& app, CommandAction& action);
+void add_path_command(CLI::App& app, CommandAction& action);
 #if CAMANIM_RENDERING
 void add_info_command(CLI::App& app, CommandAction& action);
 void add_render_command(CLI::App& app, CommandAction& action);
 void add_compare_command(CLI::App& app, CommandAction& action);
 void add_regress_command(CLI::App& app, CommandAction& action);
 void add_preview_command(CLI::App& app, CommandAction& action);
+void add_encode_command(CLI::App& app, CommandAction& action);
 
 #endif
 
 }  // namespace camanim::app
+
+#if CAMANIM_RENDERING
+namespace camanim {
+struct VideoOptions;
+}
+namespace camanim::app {
+// --codec and --crf, shared by encode and render --video (cli_encode.cpp).
+void add_video_options(CLI::App& command, VideoOptions& video, std::string& codec);
+void apply_video_codec(VideoOptions& video, const std::string& codec);
+}  // namespace camanim::app
+#endif

@@ -27,12 +27,14 @@ int main(int argc, char** argv) {
   camanim::app::CommandAction action;
   camanim::app::add_sample_command(app, action);
   camanim::app::add_lint_command(app, action);
+  camanim::app::add_path_command(app, action);
 #if CAMANIM_RENDERING
   camanim::app::add_info_command(app, action);
   camanim::app::add_render_command(app, action);
   camanim::app::add_compare_command(app, action);
   camanim::app::add_regress_command(app, action);
   camanim::app::add_preview_command(app, action);
+  camanim::app::add_encode_command(app, action);
 
 #endif
 

@@ -142,3 +142,51 @@ if(CAMANIM_RENDERING)
   cli_test(render_environment_missing 2 ONE_LINE STDERR "no_sky.exr" ARGS render scenes/colonnade.glb
            paths/flythrough.json -o "${render_out}/env2_####.png" --frames 30 --environment tests/render/data/no_sky.exr)
 endif()
+
+# Interchange (docs/interop.md): glTF cameras in and out, dataset poses.
+set(interop_out ${CMAKE_CURRENT_BINARY_DIR}/interop_out)
+file(MAKE_DIRECTORY ${interop_out})
+cli_test(path_import_help 0 STDOUT "--animation" ARGS path import --help)
+cli_test(path_export_help 0 STDOUT "KHR_animation_pointer" ARGS path export --help)
+cli_test(path_no_action 2 STDERR "camanim: " ARGS path)
+cli_test(path_export_gltf 0 ARGS path export tests/cli/data/example.json -o ${interop_out}/example.gltf --overwrite)
+cli_test(path_import_stored 0 STDERR "stored by `path export`" ARGS path import ${interop_out}/example.gltf
+         -o ${interop_out}/example_back.json --overwrite)
+cli_test(path_import_resampled 0 STDERR "sampled at every frame at 4 fps" ARGS path import ${interop_out}/example.gltf
+         -o ${interop_out}/example_resampled.json --resample --fps 4 --overwrite)
+set_tests_properties(cli.path_import_stored cli.path_import_resampled PROPERTIES DEPENDS cli.path_export_gltf)
+cli_test(path_import_still 0 STDERR "entrance_camera, not animated: a still shot" ARGS path import scenes/colonnade.glb
+         -o ${interop_out}/entrance.json --overwrite)
+cli_test(path_import_unknown_camera 2 ONE_LINE STDERR "colonnade.glb: --camera: no camera node 'nobody'" ARGS path import
+         scenes/colonnade.glb --camera nobody -o ${interop_out}/nobody.json)
+cli_test(path_import_not_gltf 2 ONE_LINE STDERR "example.json: asset.version: missing" ARGS path import
+         tests/cli/data/example.json -o ${interop_out}/not_gltf.json)
+cli_test(path_import_exists 2 ONE_LINE STDERR "example.json: exists; pass --overwrite" ARGS path import
+         scenes/colonnade.glb -o tests/cli/data/example.json)
+cli_test(path_export_bad_extension 2 ONE_LINE STDERR "camera.fbx: unsupported extension" ARGS path export
+         tests/cli/data/example.json -o ${interop_out}/camera.fbx)
+cli_test(path_export_bad_path 2 ONE_LINE STDERR "typo.json" ARGS path export tests/cli/data/typo.json -o ${interop_out}/t.gltf)
+cli_test(sample_nerfstudio 0 STDOUT "\"fl_x\": 42.89" ARGS sample tests/cli/data/example.json --format nerfstudio
+         --resolution 64x40 --frames 0-4:2)
+cli_test(sample_colmap_needs_folder 2 ONE_LINE STDERR "-o: colmap writes three files" ARGS sample
+         paths/orbit.json --format colmap)
+cli_test(sample_tum 0 STDOUT "# timestamp tx ty tz qx qy qz qw\n0 0 1.6 8 " ARGS sample tests/cli/data/example.json --format tum)
+cli_test(sample_jsonl_no_output 2 ONE_LINE STDERR "--format: jsonl takes no" ARGS sample paths/orbit.json -o x.txt)
+if(CAMANIM_RENDERING)
+  cli_test(encode_help 0 STDOUT "--crf" ARGS encode --help)
+  cli_test(encode_no_frames 2 ONE_LINE STDERR "none_####.png: no frame files match the pattern" ARGS encode
+           "${interop_out}/none_####.png" -o ${interop_out}/none.mp4)
+  cli_test(encode_bad_container 2 ONE_LINE STDERR "shot.avi: unsupported video container" ARGS encode
+           "${render_out}/frame_####.png" -o ${interop_out}/shot.avi)
+  cli_test(encode_crf_for_ffv1 2 ONE_LINE STDERR "--crf: ffv1 takes no --crf" ARGS encode "${render_out}/frame_####.png"
+           -o ${interop_out}/shot.mkv --codec ffv1 --crf 3)
+  cli_test(render_video 0 STDERR "encoded 2 frames \\(64x36\\) at 24 fps with h264, crf 18" ARGS render
+           scenes/colonnade.glb paths/flythrough.json -o "${interop_out}/video_####.png" --frames 0-1 --resolution 64x36
+           --integrator eyelight --overwrite --video ${interop_out}/video.mp4)
+  cli_test(render_codec_without_video 2 ONE_LINE STDERR "--codec: only applies with --video" ARGS render
+           scenes/colonnade.glb paths/flythrough.json -o "${interop_out}/v_####.png" --codec h265)
+  # The imported scene camera renders.
+  cli_test(render_imported_camera 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb ${interop_out}/entrance.json
+           -o "${interop_out}/entrance_####.png" --frames 0 --resolution 64x36 --integrator eyelight --overwrite)
+  set_tests_properties(cli.render_imported_camera PROPERTIES DEPENDS cli.path_import_still)
+endif()

@@ -52,6 +52,7 @@ FrameMetadata example_metadata() {
   FrameMetadata metadata;
   metadata.frame = 11;
   metadata.time = 0.4583333333333333;
+  metadata.fps = 24.0;
   metadata.position = {1.5, -2.25, 10.0};
   metadata.rotation_xyzw = {0.0, 0.3826834323650898, 0.0, 0.9238795325112867};
   metadata.vfov_degrees = 40.0;
@@ -298,6 +299,7 @@ TEST_CASE("image: metadata is stored in PNG text chunks and read back", "[unit][
   const auto metadata = read_frame_metadata(file);
   CHECK(metadata.at("camanim:frame") == "11");
   CHECK(metadata.at("camanim:time") == "0.4583333333333333");
+  CHECK(metadata.at("camanim:fps") == "24");
   CHECK(metadata.at("camanim:position") == "[1.5, -2.25, 10]");
   CHECK(metadata.at("camanim:rotation") == "[0, 0.3826834323650898, 0, 0.9238795325112867]");
   CHECK(metadata.at("camanim:vfov") == "40");

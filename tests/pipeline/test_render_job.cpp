@@ -5,10 +5,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <cstdlib>
 
 #include "camanim/base/errors.hpp"
 #include "camanim/image/frame_output.hpp"
 #include "camanim/pipeline/render_job.hpp"
+#include "camanim/video/program.hpp"
 #include "support/temp_folder.hpp"
 
 using namespace camanim;
@@ -112,4 +114,30 @@ TEST_CASE("render job: an output directory that cannot be created is an output e
   { std::ofstream(out / "file") << "x"; }
   RenderJob job = small_job(out / "file" / "frames");
   REQUIRE_THROWS_AS(run(job), OutputError);
+}
+
+TEST_CASE("render job: --video encodes every frame of the list once all are on disk", "[render][render-job][video]") {
+  if (!find_program("ffmpeg")) {
+    if (std::getenv("CI")) FAIL("ffmpeg missing under CI");
+    return;
+  }
+  const TempFolder folder("job_video");
+  const fs::path out = folder.path;
+  RenderJob job = small_job(out / "frames");
+  job.shot.frames = "0-2";
+  job.video = VideoOptions{};
+  job.video->output = out / "shot.mp4";
+  const RenderReport report = run(job);
+  CHECK(report.frames_rendered == 3);
+  REQUIRE(fs::exists(out / "shot.mp4"));
+  CHECK(entries_in(out) == 2);  // frames/ and the video, no temporaries
+  CHECK(read_frame_metadata(out / "frames/frame_0000.png").at("camanim:fps") == "24");
+
+  // The video is checked before the scene loads: an existing one is refused.
+  job.output.skip_existing = true;
+  CHECK_THROWS_WITH(run(job), Catch::Contains("shot.mp4: exists; pass --overwrite"));
+  job.video->output = out / "frames.exr.mp4";
+  job.output.pattern = (out / "linear/frame_####.exr").string();
+  CHECK_THROWS_WITH(run(job), Catch::Contains("frames are linear"));
+  CHECK_FALSE(fs::exists(out / "linear"));
 }

@@ -70,6 +70,7 @@ std::vector<std::pair<std::string, std::string>> metadata_entries(const FrameMet
   return {
       {"camanim:frame", std::to_string(metadata.frame)},
       {"camanim:time", format_double(metadata.time)},
+      {"camanim:fps", format_double(metadata.fps)},
       {"camanim:position", format_vector(metadata.position.data(), 3)},
       {"camanim:rotation", format_vector(metadata.rotation_xyzw.data(), 4)},
       {"camanim:vfov", format_double(metadata.vfov_degrees)},

@@ -58,6 +58,7 @@ struct OutputSettings {
 struct FrameMetadata {
   int frame = 0;                                   // shot frame number, from 0
   double time = 0.0;                               // shot time, seconds
+  double fps = 0.0;                                // frames per second of the shot (video encoding)
   std::array<double, 3> position{};                // camera position, world space, metres
   std::array<double, 4> rotation_xyzw{0, 0, 0, 1};  // camera-to-world quaternion
   double vfov_degrees = 0.0;

@@ -46,6 +46,13 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   } else {
     images.check(plan);
   }
+  std::optional<VideoOptions> video = job.video;
+  if (video) {
+    if (job.pixel) throw InputError(located_message("", "--video", "cannot be combined with --pixel"));
+    if (!video->fps) video->fps = plan.shot().fps();
+    check_video_options(*video);
+    if (!plan.frames().empty()) check_video_frame_format(images.file_of(plan.frames().front()), job.output.pattern);
+  }
 
   SceneLibrary library;
   const ShotSession session(std::move(plan), library, log);
@@ -71,6 +78,15 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   report.render_seconds = rendered.render_seconds;
   report.rays = rendered.rays;
   report.write_seconds = images.write_seconds();
+  if (video) {
+    // Skipped frames are part of the video too: every frame of the list is on disk now.
+    const auto encode_start = Clock::now();
+    std::vector<std::filesystem::path> files;
+    for (const int frame : frames) files.push_back(images.file_of(frame));
+    const VideoReport encoded = encode_video(files, *video, job.output.pattern);
+    log << "camanim: " << describe(encoded, video->output) << '\n';
+    report.encode_seconds = seconds_since(encode_start);
+  }
   report.total_seconds = seconds_since(start);
   return report;
 }

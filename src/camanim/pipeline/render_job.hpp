@@ -9,6 +9,7 @@
 
 #include "camanim/pipeline/image_sequence_sink.hpp"
 #include "camanim/pipeline/shot_spec.hpp"
+#include "camanim/video/video_encode.hpp"
 
 namespace camanim {
 
@@ -16,6 +17,7 @@ struct RenderJob {
   ShotSpec shot;
   ImageSequenceOptions output;                // -o pattern, --overwrite, --skip-existing, --overlay path
   std::optional<std::pair<int, int>> pixel;  // print this pixel of each frame; write nothing
+  std::optional<VideoOptions> video;         // --video: encode every frame of the list once all are on disk
 };
 
 struct RenderReport {
@@ -25,6 +27,7 @@ struct RenderReport {
   double build_seconds = 0.0;   // BVH, lights, environment
   double render_seconds = 0.0;  // inside render_frame()
   double write_seconds = 0.0;
+  double encode_seconds = 0.0;  // ffmpeg, with --video
   double total_seconds = 0.0;
   std::uint64_t rays = 0;
 };

@@ -118,6 +118,7 @@ FrameMetadata ShotSession::metadata(const RenderedFrame& frame, std::string_view
   FrameMetadata metadata;
   metadata.frame = frame.frame;
   metadata.time = frame.sample.time;
+  metadata.fps = plan_.shot().fps();
   const glm::dvec3& position = frame.sample.pose.position;
   metadata.position = {position.x, position.y, position.z};
   metadata.rotation_xyzw = quat_to_xyzw(short_arc(frame.sample.pose.rotation));

@@ -6,6 +6,7 @@
 #include <cassert>
 #include <charconv>
 #include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -185,6 +186,35 @@ std::filesystem::path frame_output_path(std::string_view pattern, int frame) {
   out += digits;
   append_literal(out, pattern.substr(placeholder.begin + placeholder.length));
   return std::filesystem::path(out);
+}
+
+std::vector<int> existing_frames(std::string_view pattern) {
+  namespace fs = std::filesystem;
+  const Placeholder placeholder = find_placeholder(pattern);
+  std::string prefix, suffix;
+  append_literal(prefix, pattern.substr(0, placeholder.begin));
+  append_literal(suffix, pattern.substr(placeholder.begin + placeholder.length));
+  if (suffix.find('/') != std::string::npos) pattern_error(pattern, "has its frame placeholder in a folder name");
+  const std::size_t slash = prefix.rfind('/');
+  const fs::path folder = slash == std::string::npos ? fs::path(".") : fs::path(prefix.substr(0, slash + 1));
+  const std::string name_prefix = slash == std::string::npos ? prefix : prefix.substr(slash + 1);
+
+  std::vector<int> frames;
+  std::error_code error;
+  for (fs::directory_iterator entry(folder, error), end; !error && entry != end; entry.increment(error)) {
+    const std::string name = entry->path().filename().string();
+    if (name.size() <= name_prefix.size() + suffix.size() || !name.starts_with(name_prefix) || !name.ends_with(suffix))
+      continue;
+    const std::string_view digits = std::string_view(name).substr(name_prefix.size(), name.size() - name_prefix.size() - suffix.size());
+    if (digits.front() < '0' || digits.front() > '9') continue;
+    int frame = 0;
+    const auto [end_of_number, parse_error] = std::from_chars(digits.data(), digits.data() + digits.size(), frame);
+    if (parse_error != std::errc{} || end_of_number != digits.data() + digits.size() || digits.size() > 9) continue;
+    // Only the exact spelling the pattern gives (padding included) counts.
+    if (frame_output_path(pattern, frame).filename() == name) frames.push_back(frame);
+  }
+  std::sort(frames.begin(), frames.end());
+  return frames;
 }
 
 }  // namespace camanim

@@ -27,6 +27,11 @@ std::vector<int> parse_frame_list(std::string_view text, int frame_count, std::s
 // placeholder, more than one, or an unsupported % conversion.
 std::filesystem::path frame_output_path(std::string_view pattern, int frame);
 
+// The frames whose file of `pattern` exists, found by listing the pattern's
+// folder (a missing folder gives none), sorted ascending. The placeholder must
+// be in the file name; only names spelled as frame_output_path() spells them count.
+std::vector<int> existing_frames(std::string_view pattern);
+
 // Checks a pattern once, up front, with the same errors as frame_output_path().
 void validate_frame_pattern(std::string_view pattern);
 

@@ -1,0 +1,1 @@
+target_sources(camanim_tests PRIVATE test_video_encode.cpp)
