@@ -7,7 +7,7 @@ packages=(g++ cmake ninja-build pkg-config
           libembree-dev libopenimageio-dev openimageio-tools libglm-dev libtinygltf-dev
           libtbb-dev nlohmann-json3-dev libcli11-dev catch2 fonts-dejavu-core ffmpeg)
 if [[ "${1:-}" == "--with-test-data" ]]; then
-  packages+=(assimp-testmodels python3 python3-jsonschema)
+  packages+=(assimp-testmodels python3 python3-jsonschema blender)
   # npm for the Khronos glTF Validator (below); a node from elsewhere already brings its own npm.
   if ! command -v npm >/dev/null; then packages+=(npm); fi
 fi

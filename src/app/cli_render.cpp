@@ -61,6 +61,8 @@ std::pair<int, int> parse_pair(const std::string& text, char separator, const st
 
 void apply_options(RenderOptions& o) {
   ShotSpec& shot = o.job.shot;
+  if (shot.path_file.empty() == shot.scene_camera.empty())
+    throw InputError(located_message("", "PATH", "give a path file or --camera, not both or neither"));
   if (!o.resolution.empty()) {
     const auto [w, h] = parse_pair(o.resolution, 'x', "--resolution");
     shot.width = w;
@@ -112,7 +114,10 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   ShotSpec& shot = job.shot;
   CLI::App* command = app.add_subcommand("render", "Render a camera path through a glTF scene to an image sequence");
   command->add_option("SCENE", shot.scene_file, "glTF 2.0 scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
-  command->add_option("PATH", shot.path_file, "Camera path file (JSON)")->required()->check(CLI::ExistingFile);
+  command->add_option("PATH", shot.path_file, "Camera path file (JSON); or --camera")->check(CLI::ExistingFile);
+  command->add_option("--camera", shot.scene_camera,
+                      "Render through the scene's own camera (node or camera name, or a camera index) and its "
+                      "animation instead of a path file, as `camanim path import` reads it");
   command->add_option("-o,--output", job.output.pattern,
                       "Output pattern with #### or %04d for the frame number; the extension picks the format "
                       "(png, exr, jpg, tif)")

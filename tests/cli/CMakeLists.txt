@@ -189,4 +189,10 @@ if(CAMANIM_RENDERING)
   cli_test(render_imported_camera 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb ${interop_out}/entrance.json
            -o "${interop_out}/entrance_####.png" --frames 0 --resolution 64x36 --integrator eyelight --overwrite)
   set_tests_properties(cli.render_imported_camera PROPERTIES DEPENDS cli.path_import_still)
+  cli_test(render_scene_camera 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb --camera entrance_camera
+           -o "${interop_out}/scene_camera_####.png" --frames 0 --resolution 64x36 --integrator eyelight --overwrite)
+  cli_test(render_scene_camera_unknown 2 ONE_LINE STDERR "colonnade.glb: --camera: no camera node 'left'" ARGS render
+           scenes/colonnade.glb --camera left -o "${interop_out}/scene_camera_####.png")
+  cli_test(render_path_and_camera 2 ONE_LINE STDERR "PATH: give a path file or --camera" ARGS render
+           scenes/colonnade.glb paths/orbit.json --camera 0 -o "${interop_out}/both_####.png")
 endif()

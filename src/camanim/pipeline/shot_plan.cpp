@@ -1,6 +1,7 @@
 #include "camanim/pipeline/shot_plan.hpp"
 
 #include "camanim/base/errors.hpp"
+#include "camanim/interchange/camera_import.hpp"
 #include "camanim/sequence/frame_list.hpp"
 
 namespace camanim {
@@ -28,7 +29,16 @@ FrameCamera shot_camera(const CameraPath& path, const PathSample& sample, int wi
 }
 
 ShotPlan::ShotPlan(ShotSpec spec) : spec_(std::move(spec)) {
-  path_ = std::make_unique<CameraPath>(load_path_file(spec_.path_file));
+  if (!spec_.scene_camera.empty()) {
+    CameraImportOptions options;
+    options.choice.camera = spec_.scene_camera;
+    CameraImport imported = import_gltf_camera(spec_.scene_file, options);
+    path_ = std::make_unique<CameraPath>(
+        parse_path_text(imported.path_text, spec_.scene_file.string() + " (camera " + spec_.scene_camera + ")"));
+    path_->warnings.insert(path_->warnings.end(), imported.warnings.begin(), imported.warnings.end());
+  } else {
+    path_ = std::make_unique<CameraPath>(load_path_file(spec_.path_file));
+  }
   shot_ = std::make_unique<Shot>(*path_);
   frames_ = parse_frame_list(spec_.frames, shot_->frame_count(), spec_.frames_source);
   width_ = spec_.width.value_or(path_->width);

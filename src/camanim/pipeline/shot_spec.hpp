@@ -17,6 +17,9 @@ struct ShotSpec {
   int scene_index = -1;  // glTF scene; -1 = the file's default scene
   bool lenient = false;  // missing textures warn instead of failing
   std::filesystem::path path_file;
+  // Instead of a path file: the scene's own camera (node or camera name, or a
+  // camera index), imported as `camanim path import` does (interchange/camera_import.hpp).
+  std::string scene_camera;
   std::string frames;                // Blender-style list; empty = every frame
   std::optional<int> width, height;  // override the path's resolution
   // settings.transparent_background is derived from output.write_alpha.
