@@ -191,6 +191,13 @@ if(CAMANIM_RENDERING)
   set_tests_properties(cli.render_imported_camera PROPERTIES DEPENDS cli.path_import_still)
   cli_test(render_scene_camera 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb --camera entrance_camera
            -o "${interop_out}/scene_camera_####.png" --frames 0 --resolution 64x36 --integrator eyelight --overwrite)
+  # An animated camera of a glTF file (the fly-through exported into a copy of the colonnade) renders.
+  cli_test(path_export_scene 0 ARGS path export paths/flythrough.json --scene scenes/colonnade.glb
+           -o ${interop_out}/colonnade_camera.glb --overwrite)
+  cli_test(render_animated_scene_camera 0 STDERR "2 frames in" ARGS render ${interop_out}/colonnade_camera.glb
+           --camera "camanim camera" -o "${interop_out}/animated_####.png" --frames 0,100 --resolution 64x36
+           --integrator eyelight --overwrite)
+  set_tests_properties(cli.render_animated_scene_camera PROPERTIES DEPENDS cli.path_export_scene)
   cli_test(render_scene_camera_unknown 2 ONE_LINE STDERR "colonnade.glb: --camera: no camera node 'left'" ARGS render
            scenes/colonnade.glb --camera left -o "${interop_out}/scene_camera_####.png")
   cli_test(render_path_and_camera 2 ONE_LINE STDERR "PATH: give a path file or --camera" ARGS render
