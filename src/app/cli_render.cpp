@@ -9,8 +9,29 @@
 
 namespace camanim::app {
 
+namespace {
+
+struct RenderOptions : ShotOptions {
+  std::filesystem::path video_file;
+  std::string video_codec;
+  VideoOptions video;
+};
+
+void apply_video_options(RenderOptions& o) {
+  if (!o.video_file.empty()) {
+    o.video.output = o.video_file;
+    o.video.overwrite = o.job.output.overwrite || o.job.output.skip_existing;  // the video follows its frames
+    apply_video_codec(o.video, o.video_codec);
+    o.job.video = o.video;
+  } else if (!o.video_codec.empty() || o.video.crf) {
+    throw InputError(located_message("", o.video.crf ? "--crf" : "--codec", "only applies with --video"));
+  }
+}
+
+}  // namespace
+
 void add_render_command(CLI::App& app, CommandAction& action) {
-  auto o = std::make_shared<ShotOptions>();
+  auto o = std::make_shared<RenderOptions>();
   RenderJob& job = o->job;
   CLI::App* command = app.add_subcommand("render", "Render a camera path through a glTF scene to an image sequence");
   add_shot_options(command, *o);
@@ -22,6 +43,10 @@ void add_render_command(CLI::App& app, CommandAction& action) {
                     "Share the frame list with other workers (docs/farm.md): --skip-existing, and each frame is "
                     "claimed beside its file before it renders; frames other workers claimed are left to them");
   add_claim_timeout_option(command, job.claim_timeout_seconds);
+  command->add_option("--video", o->video_file,
+                      "Also encode the frames into this video (.mp4, .mov, .mkv, .webm) with ffmpeg once every frame "
+                      "of the list is on disk, at the path's fps (see camanim encode)");
+  add_video_options(*command, o->video, o->video_codec);
   command->footer(
       "Frames are written atomically with the camera pose and a settings fingerprint in the header. "
       "Existing frames are never replaced unless --overwrite, --skip-existing or --claim is given.\n"
@@ -29,6 +54,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   command->callback([o, &action] {
     action = [o] {
       apply_shot_options(*o);
+      apply_video_options(*o);
       run_render_job(o->job, std::cerr, isatty(STDERR_FILENO) != 0, std::cout);
       return static_cast<int>(ExitCode::ok);
     };

@@ -44,6 +44,8 @@ std::pair<int, int> parse_pair(const std::string& text, char separator, const st
 
 void apply_shot_options(ShotOptions& o) {
   ShotSpec& shot = o.job.shot;
+  if (shot.path_file.empty() == shot.scene_camera.empty())
+    throw InputError(located_message("", "PATH", "give a path file or --camera, not both or neither"));
   if (!o.resolution.empty()) {
     const auto [w, h] = parse_pair(o.resolution, 'x', "--resolution");
     shot.width = w;
@@ -87,7 +89,10 @@ void add_shot_options(CLI::App* command, ShotOptions& options) {
   const std::vector<CLI::Option*> before = command->get_options();
   const std::set<const CLI::Option*> existing(before.begin(), before.end());
   command->add_option("SCENE", shot.scene_file, "glTF 2.0 scene (.gltf or .glb)")->required()->check(CLI::ExistingFile);
-  command->add_option("PATH", shot.path_file, "Camera path file (JSON)")->required()->check(CLI::ExistingFile);
+  command->add_option("PATH", shot.path_file, "Camera path file (JSON); or --camera")->check(CLI::ExistingFile);
+  command->add_option("--camera", shot.scene_camera,
+                      "Render through the scene's own camera (node or camera name, or a camera index) and its "
+                      "animation instead of a path file, as `camanim path import` reads it");
   command->add_option("-o,--output", job.output.pattern,
                       "Output pattern with #### or %04d for the frame number; the extension picks the format "
                       "(png, exr, jpg, tif)")

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   camanim::app::CommandAction action;
   camanim::app::add_sample_command(app, action);
   camanim::app::add_lint_command(app, action);
+  camanim::app::add_path_command(app, action);
 #if CAMANIM_RENDERING
   camanim::app::add_info_command(app, action);
   camanim::app::add_render_command(app, action);
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   camanim::app::add_preview_command(app, action);
   camanim::app::add_status_command(app, action);
   camanim::app::add_farm_command(app, action);
+  camanim::app::add_encode_command(app, action);
 
 #endif
 

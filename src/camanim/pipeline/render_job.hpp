@@ -11,6 +11,7 @@
 #include "camanim/pipeline/frame_claim.hpp"
 #include "camanim/pipeline/image_sequence_sink.hpp"
 #include "camanim/pipeline/shot_spec.hpp"
+#include "camanim/video/video_encode.hpp"
 
 namespace camanim {
 
@@ -22,6 +23,7 @@ struct RenderJob {
   // frames other workers hold alone (frame_claim.hpp); implies skip_existing.
   bool claim = false;
   double claim_timeout_seconds = kDefaultClaimTimeoutSeconds;
+  std::optional<VideoOptions> video;         // --video: encode every frame of the list once all are on disk
 };
 
 struct RenderReport {
@@ -33,6 +35,7 @@ struct RenderReport {
   double build_seconds = 0.0;   // BVH, lights, environment
   double render_seconds = 0.0;  // inside render_frame()
   double write_seconds = 0.0;
+  double encode_seconds = 0.0;  // ffmpeg, with --video
   double total_seconds = 0.0;
   std::uint64_t rays = 0;
 };
