@@ -21,6 +21,15 @@ renders_of() {
   cat "$@" | grep -cF "$label" || true
 }
 
+# Waits (at most 30 s) for file $1 to appear; fails naming $2 (a log) when it does not.
+wait_for_file() {
+  for _ in $(seq 1 600); do
+    [[ -e $1 ]] && return 0
+    sleep 0.05
+  done
+  fail "$1 never appeared: $(cat "$2")"
+}
+
 # Fails when folder $1 holds a claim file or a temporary.
 no_claims_left() {
   local left

@@ -8,11 +8,7 @@ out="$work/shot/frame_####.png"
 
 "$camanim" render "${shot[@]}" -o "$out" --claim > "$work/killed.log" 2>&1 &
 victim=$!
-for _ in $(seq 1 600); do
-  [[ -e $work/shot/frame_0000.png.claim ]] && break
-  sleep 0.05
-done
-[[ -e $work/shot/frame_0000.png.claim ]] || fail "the worker never claimed frame 0: $(cat "$work/killed.log")"
+wait_for_file "$work/shot/frame_0000.png.claim" "$work/killed.log"
 kill -9 "$victim"
 wait "$victim" 2>/dev/null || true
 [[ ! -e $work/shot/frame_0000.png ]] || fail "frame 0 was finished before the kill; make it slower"
@@ -36,11 +32,7 @@ no_claims_left "$work/shot"
 
 "$camanim" render "${shot[@]}" -o "$work/terminated/frame_####.png" --claim > "$work/terminated.log" 2>&1 &
 stopped=$!
-for _ in $(seq 1 600); do
-  [[ -e $work/terminated/frame_0000.png.claim ]] && break
-  sleep 0.05
-done
-[[ -e $work/terminated/frame_0000.png.claim ]] || fail "the worker never claimed frame 0: $(cat "$work/terminated.log")"
+wait_for_file "$work/terminated/frame_0000.png.claim" "$work/terminated.log"
 kill -TERM "$stopped"
 wait "$stopped" 2>/dev/null || true
 [[ ! -e $work/terminated/frame_0000.png ]] || fail "frame 0 was finished before SIGTERM; make it slower"
