@@ -10,3 +10,10 @@ if(CAMANIM_RENDERING)
   target_compile_definitions(camanim_benchmark PRIVATE
     CAMANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# denoise_quality: relative MSE and flicker of denoised frames (docs/denoise.md).
+if(CAMANIM_RENDERING)
+  add_executable(denoise_quality ${CMAKE_CURRENT_LIST_DIR}/denoise_quality.cpp)
+  target_compile_features(denoise_quality PRIVATE cxx_std_20)
+  target_link_libraries(denoise_quality PRIVATE camanim_core CLI11::CLI11 camanim_warnings)
+endif()

@@ -1,7 +1,7 @@
 add_executable(camanim)
 target_sources(camanim PRIVATE main.cpp cli_sample.cpp cli_lint.cpp)
 if(CAMANIM_RENDERING)
-  target_sources(camanim PRIVATE cli_info.cpp cli_render.cpp cli_compare.cpp cli_regress.cpp cli_preview.cpp)
+  target_sources(camanim PRIVATE cli_info.cpp cli_render.cpp cli_compare.cpp cli_regress.cpp cli_preview.cpp cli_denoise.cpp)
 endif()
 target_include_directories(camanim PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(camanim PRIVATE camanim_core CLI11::CLI11 camanim_warnings)

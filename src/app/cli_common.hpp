@@ -1,4 +1,5 @@
-// Helpers shared by the subcommands: warnings to stderr in one format.
+// Helpers shared by the subcommands: warnings to stderr in one format, name
+// tables as option choices.
 #pragma once
 
 #include <iostream>
@@ -9,6 +10,20 @@ namespace camanim::app {
 
 inline void print_warnings(const std::vector<std::string>& warnings) {
   for (const std::string& warning : warnings) std::cerr << "camanim: warning: " << warning << '\n';
+}
+
+// "a|b|c" from a name table (kIntegrators, kToneMaps, ...), for --help.
+std::string names(const auto& table) {
+  std::string text;
+  for (const auto& info : table) text += (text.empty() ? "" : "|") + std::string(info.name);
+  return text;
+}
+
+// The table's names, for CLI::IsMember.
+std::vector<std::string> name_list(const auto& table) {
+  std::vector<std::string> list;
+  for (const auto& info : table) list.emplace_back(info.name);
+  return list;
 }
 
 }  // namespace camanim::app

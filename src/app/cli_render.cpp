@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/cli_common.hpp"
 #include "app/commands.hpp"
 #include "camanim/base/errors.hpp"
 #include "camanim/pipeline/render_job.hpp"
@@ -11,12 +12,6 @@
 namespace camanim::app {
 
 namespace {
-
-std::string names(const auto& table) {
-  std::string text;
-  for (const auto& info : table) text += (text.empty() ? "" : "|") + std::string(info.name);
-  return text;
-}
 
 std::string integrator_help() {
   std::string text = "Integrator:";
@@ -39,12 +34,6 @@ struct RenderOptions {
   std::string overlay;
   int max_spp = 0;
 };
-
-std::vector<std::string> name_list(const auto& table) {
-  std::vector<std::string> list;
-  for (const auto& info : table) list.emplace_back(info.name);
-  return list;
-}
 
 std::pair<int, int> parse_pair(const std::string& text, char separator, const std::string& option) {
   std::istringstream stream(text);
@@ -70,9 +59,12 @@ void apply_options(RenderOptions& o) {
     if (aov == "depth") shot.settings.aov_depth = true;
     else if (aov == "normal") shot.settings.aov_normal = true;
     else if (aov == "albedo") shot.settings.aov_albedo = true;
+    else if (aov == "variance") shot.settings.aov_variance = true;
+    else if (aov == "denoise")
+      shot.settings.aov_depth = shot.settings.aov_normal = shot.settings.aov_albedo = shot.settings.aov_variance = true;
     else if (aov == "alpha") shot.output.write_alpha = true;
     else if (!aov.empty())
-      throw InputError(located_message("", "--aov", "unknown '" + aov + "' (expected depth, normal, albedo, alpha)"));
+      throw InputError(located_message("", "--aov", "unknown '" + aov + "' (expected depth, normal, albedo, variance, denoise, alpha)"));
   }
   EnvironmentSettings& environment = shot.settings.lighting.environment;
   environment = environment_from_text(o.environment, environment);
@@ -138,7 +130,10 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   command->add_flag("--skip-existing", job.output.skip_existing,
                     "Keep frames whose stored fingerprint (scene, path, settings, frame) matches; re-render stale ones");
   command->add_flag("--overwrite", job.output.overwrite, "Replace existing frames (otherwise existing files are an error)");
-  command->add_option("--aov", o->aovs, "Extra outputs: depth,normal,albedo,alpha (EXR channels, or .<aov>.exr files)");
+  command->add_option("--aov", o->aovs, "Extra outputs: depth,normal,albedo,variance,alpha, or denoise for the first four (EXR channels, or .<aov>.exr files)");
+  command->add_flag("--denoise", shot.denoise,
+                    "Denoise each frame spatially before writing it (feature-guided à-trous, docs/denoise.md); "
+                    "for reuse along the path render EXR with --aov denoise and run camanim denoise --temporal");
   command->add_option("--tonemap", o->tone_map, "Tone map for 8/16-bit outputs: " + names(kToneMaps))
       ->check(CLI::IsMember(name_list(kToneMaps)))
       ->capture_default_str();

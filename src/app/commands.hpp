@@ -19,6 +19,7 @@ void add_render_command(CLI::App& app, CommandAction& action);
 void add_compare_command(CLI::App& app, CommandAction& action);
 void add_regress_command(CLI::App& app, CommandAction& action);
 void add_preview_command(CLI::App& app, CommandAction& action);
+void add_denoise_command(CLI::App& app, CommandAction& action);
 
 #endif
 

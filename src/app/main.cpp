@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   camanim::app::add_compare_command(app, action);
   camanim::app::add_regress_command(app, action);
   camanim::app::add_preview_command(app, action);
+  camanim::app::add_denoise_command(app, action);
 
 #endif
 

@@ -19,6 +19,7 @@ struct FrameBuffer {
   std::vector<float> normal;  // optional AOV, 3 floats/pixel: world-space shading normal
   std::vector<float> albedo;  // optional AOV, 3 floats/pixel: linear base colour
   std::vector<float> samples; // optional AOV, 1 float/pixel: samples taken (adaptive sampling)
+  std::vector<float> variance; // optional AOV, 1 float/pixel: variance of the pixel's mean luminance
 };
 
 }  // namespace camanim

@@ -349,6 +349,7 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
   check_size(buffer.normal, pixels, 3, "normal", true);
   check_size(buffer.albedo, pixels, 3, "albedo", true);
   check_size(buffer.samples, pixels, 1, "samples", true);
+  check_size(buffer.variance, pixels, 1, "variance", true);
   if (overlay && (overlay->width != buffer.width || overlay->height != buffer.height))
     throw InternalError("write_frame: overlay is " + std::to_string(overlay->width) + "x" + std::to_string(overlay->height) +
                         ", frame is " + std::to_string(buffer.width) + "x" + std::to_string(buffer.height));
@@ -356,8 +357,9 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
   WriteReport report;
   std::vector<float> rgba = buffer.rgba;
   report.nonfinite_values = sanitise(rgba, false);
-  std::vector<float> depth = buffer.depth, normal = buffer.normal, albedo = buffer.albedo;
-  report.nonfinite_aov_values = sanitise(depth, true) + sanitise(normal, false) + sanitise(albedo, false);
+  std::vector<float> depth = buffer.depth, normal = buffer.normal, albedo = buffer.albedo, variance = buffer.variance;
+  report.nonfinite_aov_values =
+      sanitise(depth, true) + sanitise(normal, false) + sanitise(albedo, false) + sanitise(variance, false);
 
   const int bits = settings.bits != 0 ? settings.bits : (format == FrameFormat::exr ? 16 : 8);
   const auto entries = metadata_entries(metadata, transform_summary(format, settings, bits));
@@ -371,6 +373,7 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
     if (!normal.empty()) layers.push_back({"normal", &normal, {"N.X", "N.Y", "N.Z"}, false});
     if (!albedo.empty()) layers.push_back({"albedo", &albedo, {"albedo.R", "albedo.G", "albedo.B"}, false});
     if (!buffer.samples.empty()) layers.push_back({"samples", &buffer.samples, {"samples"}, true});
+    if (!variance.empty()) layers.push_back({"variance", &variance, {"variance"}, true});
     return layers;
   }();
 

@@ -89,15 +89,15 @@ std::string describe_output_settings(const OutputSettings& settings);
 
 struct WriteReport {
   std::size_t nonfinite_values = 0;      // NaN/inf values in rgba, written as 0
-  std::size_t nonfinite_aov_values = 0;  // NaN/inf in normal/albedo, NaN/-inf in depth, written as 0
+  std::size_t nonfinite_aov_values = 0;  // NaN/inf in normal/albedo/variance, NaN/-inf in depth, written as 0
   std::vector<std::filesystem::path> files;  // every file written, the frame last
 };
 
 // Writes `buffer` to `file` in the format of its extension, with `metadata`
 // in the header. AOVs present in the buffer become extra channels of an EXR
-// frame (Z; N.X N.Y N.Z; albedo.R albedo.G albedo.B; samples) or, for
-// png/jpg/tif, separate EXR files named by aov_path() ("depth", "normal",
-// "albedo", "samples").
+// frame (Z; N.X N.Y N.Z; albedo.R albedo.G albedo.B; samples; variance) or,
+// for png/jpg/tif, separate EXR files named by aov_path() ("depth", "normal",
+// "albedo", "samples", "variance").
 // Missing parent directories are created. Every file is first written to a
 // hidden temporary in the target's directory and renamed over the target only
 // when complete (AOV files first, the frame last), so a failure never leaves a

@@ -4,6 +4,7 @@
 
 #include "camanim/base/hash.hpp"
 #include "camanim/base/text.hpp"
+#include "camanim/denoise/denoise.hpp"
 
 namespace camanim {
 
@@ -68,6 +69,17 @@ RenderedFrame ShotSession::render(int frame, std::uint64_t seed) const {
   RenderSettings settings = settings_;
   settings.seed = seed;
   const int batches = plan_.spec().batches;
+  if (batches <= 1 && plan_.spec().denoise) {
+    RenderSettings with_features = settings;
+    with_features.aov_depth = with_features.aov_normal = with_features.aov_albedo = with_features.aov_variance = true;
+    FrameBuffer image = render_frame(render_scene(), result.camera, with_features, frame, &result.stats);
+    result.image = denoise::denoise_buffer(image, result.camera, settings.transparent_background, {});
+    if (!settings.aov_depth) result.image.depth.clear();
+    if (!settings.aov_normal) result.image.normal.clear();
+    if (!settings.aov_albedo) result.image.albedo.clear();
+    if (!settings.aov_variance) result.image.variance.clear();
+    return result;
+  }
   if (batches <= 1) {
     result.image = render_frame(render_scene(), result.camera, settings, frame, &result.stats);
     return result;
@@ -101,6 +113,7 @@ std::string ShotSession::settings_text(std::string_view extra) const {
       .add("resolution", std::to_string(plan_.width()) + "x" + std::to_string(plan_.height()))
       .add("scene_index", std::to_string(spec.scene_index));
   if (spec.batches > 1) text.add("batches", std::to_string(spec.batches));
+  if (spec.denoise && spec.batches <= 1) text.append(denoise::describe_denoise_settings({}));
   return text.append(extra).add("version", CAMANIM_VERSION).str();
 }
 

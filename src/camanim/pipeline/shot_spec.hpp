@@ -26,6 +26,10 @@ struct ShotSpec {
   // samples (seeds from batch_seed()); regression tests compare their statistics.
   int batches = 1;
   int threads = 0;  // worker threads, 0 = all cores; never changes the pixels
+  // render --denoise: each frame is rendered with the denoise AOVs and filtered
+  // spatially (denoise/denoise.hpp) before it is written; the AOVs are written
+  // only when asked for. Not with batches > 1.
+  bool denoise = false;
   // Where the frame list and the resolution override came from, for messages:
   // the options, or a manifest's "file: cases[2].frames".
   std::string frames_source = "--frames";

@@ -97,6 +97,7 @@ struct RenderSettings {
   bool aov_depth = false;
   bool aov_normal = false;
   bool aov_albedo = false;
+  bool aov_variance = false;  // fixed sampling with spp >= 2 only (renderer.cpp)
 
   int samples_per_pixel() const { return spp > 0 ? spp : default_spp(integrator); }
   // Adaptive sampling applies to the integrators that trace one ray at a time.

@@ -1,5 +1,7 @@
 #include "camanim/render/renderer.hpp"
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -116,6 +118,32 @@ void write_aovs(const RenderScene& scene, const FrameCamera& camera, const Rende
   }
 }
 
+// A pixel's spp samples in up to four consecutive blocks (the same samples as one
+// range) and the variance of their mean's luminance from the spread of the block
+// means: s^2 / blocks. Blocks of a scrambled Sobol sequence are each stratified, so
+// this overestimates slightly, which only makes a denoiser more careful. 0 for spp < 2.
+float add_samples_with_variance(const render::PixelKernel& kernel, int x, int y, int spp, render::SampleSums& sums) {
+  const int blocks = std::min(spp, 4);
+  std::array<float, 4> means{};
+  for (int b = 0; b < blocks; ++b) {
+    render::SampleSums part;
+    kernel.add_samples(x, y, spp * b / blocks, spp * (b + 1) / blocks, part);
+    means[static_cast<std::size_t>(b)] = render::luminance(part.radiance) / static_cast<float>(std::max(part.count, 1));
+    sums.radiance += part.radiance;
+    sums.covered += part.covered;
+    sums.count += part.count;
+    sums.rays += part.rays;
+    sums.nonfinite += part.nonfinite;
+  }
+  if (blocks < 2) return 0.0f;
+  float mean = 0.0f;
+  for (int b = 0; b < blocks; ++b) mean += means[static_cast<std::size_t>(b)];
+  mean /= static_cast<float>(blocks);
+  float squares = 0.0f;
+  for (int b = 0; b < blocks; ++b) squares += (means[static_cast<std::size_t>(b)] - mean) * (means[static_cast<std::size_t>(b)] - mean);
+  return squares / static_cast<float>((blocks - 1) * blocks);
+}
+
 void store(FrameBuffer& buffer, int x, int y, const glm::vec4& rgba) {
   const std::size_t index = (static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer.width) + static_cast<std::size_t>(x)) * 4;
   for (int c = 0; c < 4; ++c) buffer.rgba[index + static_cast<std::size_t>(c)] = rgba[c];
@@ -134,6 +162,8 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
   if (settings.aov_depth) buffer.depth.resize(pixels);
   if (settings.aov_normal) buffer.normal.resize(pixels * 3);
   if (settings.aov_albedo) buffer.albedo.resize(pixels * 3);
+  const bool variance = settings.aov_variance && !settings.adaptive_sampling() && settings.integrator != Integrator::eyelight;
+  if (variance) buffer.variance.resize(pixels);
 
   const render::PixelKernel kernel(scene, camera, settings, frame);
   const int tiles_x = (camera.width + kTileSize - 1) / kTileSize;
@@ -171,7 +201,11 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
         for (int y = ty; y < y_end; ++y)
           for (int x = tx; x < x_end; ++x) {
             render::SampleSums sums;
-            kernel.add_samples(x, y, 0, spp, sums);
+            if (variance)
+              buffer.variance[static_cast<std::size_t>(y) * static_cast<std::size_t>(camera.width) + static_cast<std::size_t>(x)] =
+                  add_samples_with_variance(kernel, x, y, spp, sums);
+            else
+              kernel.add_samples(x, y, 0, spp, sums);
             store(buffer, x, y, sums.mean());
             rays += sums.rays;
             nonfinite += sums.nonfinite;

@@ -1,0 +1,103 @@
+// denoise_quality: the figures of docs/denoise.md. Not a test; asserts nothing.
+//   denoise_quality error REF.exr A.exr [B.exr ...]
+//     relative MSE of each image's RGB against the reference, mean over pixels
+//     and channels of (a - r)^2 / (r^2 + 0.01) (the floor as in Rousselle et al. 2011)
+//   denoise_quality flicker PATTERN FIRST LAST [--features PATTERN]
+//     mean |frame t - frame t+1 reprojected into t| over the pixels that pass the
+//     reprojection tests, with depth, normals and albedo from --features (default:
+//     the sequence itself, which then needs the denoise AOVs)
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "camanim/denoise/feature_frame.hpp"
+#include "camanim/denoise/temporal.hpp"
+#include "camanim/image/linear_image.hpp"
+#include "camanim/sequence/frame_list.hpp"
+
+namespace {
+
+using namespace camanim;
+
+double relative_mse(const LinearImage& reference, const LinearImage& image) {
+  if (reference.width != image.width || reference.height != image.height)
+    throw std::runtime_error("sizes differ");
+  const std::size_t pixels = static_cast<std::size_t>(reference.width * reference.height);
+  double sum = 0.0;
+  for (std::size_t p = 0; p < pixels; ++p)
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double r = reference.pixels[p * static_cast<std::size_t>(reference.channels) + c];
+      const double a = image.pixels[p * static_cast<std::size_t>(image.channels) + c];
+      sum += (a - r) * (a - r) / (r * r + 0.01);
+    }
+  return sum / static_cast<double>(pixels * 3);
+}
+
+std::vector<glm::vec3> colour_of(const FrameBuffer& buffer) {
+  std::vector<glm::vec3> colour(static_cast<std::size_t>(buffer.width * buffer.height));
+  for (std::size_t p = 0; p < colour.size(); ++p) colour[p] = {buffer.rgba[4 * p], buffer.rgba[4 * p + 1], buffer.rgba[4 * p + 2]};
+  return colour;
+}
+
+double flicker(const std::string& pattern, const std::string& features_pattern, int first, int last) {
+  double total = 0.0;
+  std::size_t count = 0;
+  for (int frame = first; frame < last; ++frame) {
+    const auto load = [&](const std::string& which, int f) { return denoise::read_stored_frame(frame_output_path(which, f)); };
+    const denoise::StoredFrame a = load(pattern, frame), b = load(pattern, frame + 1);
+    const denoise::StoredFrame fa = load(features_pattern, frame), fb = load(features_pattern, frame + 1);
+    const auto features = [](const denoise::StoredFrame& stored) {
+      const FrameBuffer& buffer = stored.buffer;
+      return denoise::make_feature_frame(buffer, denoise::camera_from_metadata(stored.metadata, buffer.width, buffer.height),
+                                         stored.transparent, "features");
+    };
+    const denoise::FeatureFrame target = features(fa), source = features(fb);
+    denoise::TemporalSettings settings;
+    settings.max_view_angle_degrees = 180.0f;  // measure every surface point the two frames share
+    const std::vector<glm::vec3> colour_a = colour_of(a.buffer);
+    const denoise::Reprojected moved = denoise::reproject(target, source, colour_of(b.buffer), nullptr, settings);
+    for (std::size_t p = 0; p < colour_a.size(); ++p) {
+      if (moved.valid[p] == 0) continue;
+      const glm::vec3 d = glm::abs(colour_a[p] - moved.value[p]);
+      total += static_cast<double>(d.x + d.y + d.z) / 3.0;
+      ++count;
+    }
+  }
+  return count > 0 ? total / static_cast<double>(count) : 0.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"denoise_quality: error and flicker figures for docs/denoise.md"};
+  app.require_subcommand(1);
+  std::string reference;
+  std::vector<std::string> images;
+  CLI::App* error = app.add_subcommand("error", "relative MSE against a reference");
+  error->add_option("REF", reference)->required();
+  error->add_option("IMAGES", images)->required();
+  std::string pattern, features;
+  int first = 0, last = 0;
+  CLI::App* flicker_cmd = app.add_subcommand("flicker", "mean reprojected difference of consecutive frames");
+  flicker_cmd->add_option("PATTERN", pattern)->required();
+  flicker_cmd->add_option("FIRST", first)->required();
+  flicker_cmd->add_option("LAST", last)->required();
+  flicker_cmd->add_option("--features", features);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*error) {
+      const LinearImage ref = read_linear_image(reference);
+      for (const std::string& image : images)
+        std::printf("relmse %s %.6g\n", image.c_str(), relative_mse(ref, read_linear_image(image)));
+    } else {
+      std::printf("flicker %s %.6g\n", pattern.c_str(), flicker(pattern, features.empty() ? pattern : features, first, last));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "denoise_quality: " << e.what() << '\n';
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,68 @@
+// `camanim denoise IN -o OUT [--frames LIST] [--temporal N]`: the denoise pass
+// over a finished EXR sequence rendered with --aov denoise (docs/denoise.md).
+#include <unistd.h>
+
+#include <iostream>
+
+#include "app/cli_common.hpp"
+#include "app/commands.hpp"
+#include "camanim/base/errors.hpp"
+#include "camanim/denoise/denoise_job.hpp"
+
+namespace camanim::app {
+
+namespace {
+
+struct DenoiseOptions {
+  DenoiseJob job;
+  std::string tone_map = std::string(to_string(ToneMap::aces));
+};
+
+}  // namespace
+
+void add_denoise_command(CLI::App& app, CommandAction& action) {
+  auto o = std::make_shared<DenoiseOptions>();
+  DenoiseJob& job = o->job;
+  denoise::DenoiseSettings& settings = job.settings;
+  CLI::App* command = app.add_subcommand("denoise", "Denoise a rendered EXR sequence (render --aov denoise), spatially and along the camera path");
+  command->add_option("IN", job.input_pattern, "Input pattern with #### or %04d: EXR frames with the denoise AOVs")->required();
+  command->add_option("-o,--output", job.output_pattern,
+                      "Output pattern; the extension picks the format (exr keeps the AOVs; png, jpg, tif tone map)")
+      ->required();
+  command->add_option("--frames", job.frames, "Frames to denoise, e.g. 0-100,120 (default: every input frame found)");
+  command->add_option("--temporal", settings.temporal.radius,
+                      "Reuse up to N frames on each side, reprojected through depth and the stored poses (0 = spatial only)")
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
+  command->add_option("--iterations", settings.spatial.iterations, "À-trous iterations (0 = no spatial filter)")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
+  command->add_option("--sigma-luminance", settings.spatial.sigma_luminance,
+                      "Edge-stopping on luminance, in standard deviations of the noise (larger = smoother)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--max-view-angle", settings.temporal.max_view_angle_degrees,
+                      "Temporal: degrees the view direction of a point may change for its light to be reused")
+      ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
+  command->add_option("--tonemap", o->tone_map, "Tone map for 8/16-bit outputs: " + names(kToneMaps))
+      ->check(CLI::IsMember(name_list(kToneMaps)))
+      ->capture_default_str();
+  command->add_option("--bits", job.output.bits, "Bits per channel: png/tif 8 or 16, exr 16 (half) or 32 (float)");
+  command->add_option("--threads", job.threads, "Worker threads (0 = all cores); never changes the pixels")
+      ->check(CLI::Range(0, 4096))
+      ->capture_default_str();
+  command->add_flag("--overwrite", job.overwrite, "Replace existing output frames (otherwise they are an error)");
+  command->footer(
+      "Denoised frames keep the input's header (pose, frame, time) and add the denoise settings.\n"
+      "Exit codes: 0 ok, 2 bad input or output error, 3 internal error.");
+  command->callback([o, &action] {
+    action = [o] {
+      o->job.output.tone_map = *parse_tone_map(o->tone_map);
+      run_denoise_job(o->job, std::cerr, isatty(STDERR_FILENO) != 0);
+      return static_cast<int>(ExitCode::ok);
+    };
+  });
+}
+
+}  // namespace camanim::app

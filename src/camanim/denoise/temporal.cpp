@@ -1,0 +1,99 @@
+#include "camanim/denoise/temporal.hpp"
+
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace camanim::denoise {
+
+namespace {
+
+glm::dvec3 world_point(const FeatureFrame& frame, int x, int y) {
+  const Ray ray = generate_ray(frame.camera, {x + 0.5, y + 0.5});
+  return ray.origin + ray.direction * static_cast<double>(frame.depth[static_cast<std::size_t>(y * frame.width + x)]);
+}
+
+}  // namespace
+
+Reprojected reproject(const FeatureFrame& target, const FeatureFrame& source, const std::vector<glm::vec3>& source_values,
+                      const std::vector<float>* source_variance, const TemporalSettings& settings) {
+  const std::size_t pixels = target.pixels();
+  Reprojected result;
+  result.value.assign(pixels, glm::vec3(0.0f));
+  result.valid.assign(pixels, 0);
+  if (source_variance) result.variance.assign(pixels, 0.0f);
+  const double cos_view = std::cos(glm::radians(static_cast<double>(settings.max_view_angle_degrees)));
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, target.height, 4), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y != rows.end(); ++y)
+      for (int x = 0; x < target.width; ++x) {
+        const std::size_t p = static_cast<std::size_t>(y * target.width + x);
+        if (!target.surface(p)) continue;
+        const glm::dvec3 point = world_point(target, x, y);
+        const glm::dvec3 from_target = glm::normalize(point - target.camera.origin);
+        const glm::dvec3 from_source = glm::normalize(point - source.camera.origin);
+        if (glm::dot(from_target, from_source) < cos_view) continue;
+        const std::optional<Projected> projected = project_point(source.camera, point);
+        if (!projected) continue;
+        // Pixel centres sit at +0.5: tap (i, j) covers the continuous point (i + 0.5, j + 0.5).
+        const double u = projected->pixel.x - 0.5, v = projected->pixel.y - 0.5;
+        const int x0 = static_cast<int>(std::floor(u)), y0 = static_cast<int>(std::floor(v));
+        const auto fu = static_cast<float>(u - x0), fv = static_cast<float>(v - y0);
+        const glm::vec3 normal = target.normal[p];
+        const float tolerance = settings.max_plane_distance * target.depth[p];
+        glm::vec3 sum(0.0f);
+        float weights = 0.0f, variance_sum = 0.0f;
+        for (int tap = 0; tap < 4; ++tap) {
+          const int qx = x0 + (tap & 1), qy = y0 + (tap >> 1);
+          if (qx < 0 || qy < 0 || qx >= source.width || qy >= source.height) continue;
+          const std::size_t q = static_cast<std::size_t>(qy * source.width + qx);
+          if (!source.surface(q)) continue;
+          const glm::dvec3 tap_point = world_point(source, qx, qy);
+          if (std::abs(glm::dot(glm::dvec3(normal), tap_point - point)) > tolerance) continue;
+          if (glm::dot(normal, source.normal[q]) < settings.min_normal_cosine) continue;
+          const glm::vec3 albedo_difference = glm::abs(target.albedo[p] - source.albedo[q]);
+          if (std::max({albedo_difference.x, albedo_difference.y, albedo_difference.z}) > settings.max_albedo_difference)
+            continue;
+          const float w = ((tap & 1) != 0 ? fu : 1.0f - fu) * ((tap >> 1) != 0 ? fv : 1.0f - fv);
+          if (!(w > 0.0f)) continue;
+          sum += w * source_values[q];
+          weights += w;
+          if (source_variance) variance_sum += w * w * (*source_variance)[q];
+        }
+        if (!(weights > 1e-4f)) continue;
+        result.value[p] = sum / weights;
+        if (source_variance) result.variance[p] = variance_sum / (weights * weights);
+        result.valid[p] = 1;
+      }
+  });
+  return result;
+}
+
+FeatureFrame accumulate_temporal(const FeatureFrame& centre, const std::vector<const FeatureFrame*>& neighbours,
+                                 const TemporalSettings& settings, std::vector<std::uint8_t>* reused) {
+  const std::size_t pixels = centre.pixels();
+  std::vector<glm::vec3> sum = centre.irradiance;
+  std::vector<float> variance_sum = centre.variance;
+  std::vector<std::uint8_t> count(pixels, 0);
+  // Neighbours are added in the order given, so the sums never depend on threads.
+  for (const FeatureFrame* neighbour : neighbours) {
+    const Reprojected reprojected = reproject(centre, *neighbour, neighbour->irradiance, &neighbour->variance, settings);
+    for (std::size_t p = 0; p < pixels; ++p) {
+      if (reprojected.valid[p] == 0) continue;
+      sum[p] += reprojected.value[p];
+      variance_sum[p] += reprojected.variance[p];
+      ++count[p];
+    }
+  }
+  FeatureFrame result = centre;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    const float n = 1.0f + static_cast<float>(count[p]);
+    result.irradiance[p] = sum[p] / n;
+    result.variance[p] = variance_sum[p] / (n * n);
+  }
+  if (reused) *reused = std::move(count);
+  return result;
+}
+
+}  // namespace camanim::denoise

@@ -1,0 +1,56 @@
+// Temporal reuse along the camera path: the irradiance of neighbouring frames,
+// reprojected exactly through the centre frame's depth and both frames' stored
+// cameras (camanim renders static scenes, so a surface point stays where it is),
+// with samples rejected where the frames disagree about the surface.
+//
+// Pixel p of the target frame sees the world point X = o + depth_p * d_p (its
+// pixel-centre ray, as the depth AOV was made). X is projected into the source
+// frame, and each of the four bilinear taps q around the projection is kept only
+// when
+//   - q has a surface, and X lies on q's tangent plane: |n_p . (X_q - X)| <=
+//     max_plane_distance * depth_p (disocclusions, silhouettes);
+//   - n_p . n_q >= min_normal_cosine (creases, the other side of a thin wall);
+//   - max_c |a_p - a_q| <= max_albedo_difference (texture and material edges);
+// and the whole source frame is skipped for p when the directions from the two
+// camera positions to X differ by more than max_view_angle_degrees: without a
+// separate specular AOV this keeps view-dependent light (highlights,
+// reflections) from being dragged across frames; diffuse light would allow any
+// angle. The kept taps are bilinearly re-weighted.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "camanim/denoise/feature_frame.hpp"
+
+namespace camanim::denoise {
+
+struct TemporalSettings {
+  int radius = 0;  // frames reused on each side (--temporal N)
+  float max_plane_distance = 0.01f;
+  float min_normal_cosine = 0.9f;
+  float max_albedo_difference = 0.1f;
+  float max_view_angle_degrees = 10.0f;
+};
+
+// `source_values` (one per source pixel) resampled at the target's pixels;
+// valid[p] = 0 where nothing passed the tests (value and variance are then 0).
+// `source_variance` may be null; then variance stays empty.
+struct Reprojected {
+  std::vector<glm::vec3> value;
+  std::vector<float> variance;  // of the value's luminance, from the taps' variances
+  std::vector<std::uint8_t> valid;
+};
+Reprojected reproject(const FeatureFrame& target, const FeatureFrame& source, const std::vector<glm::vec3>& source_values,
+                      const std::vector<float>* source_variance, const TemporalSettings& settings);
+
+// The centre frame with its irradiance replaced by the equal-weight mean of its
+// own and every neighbour's reprojected irradiance (neighbours rendered with the
+// same samples per pixel), and its variance by that mean's variance. `reused`,
+// when given, receives the number of neighbour frames each pixel took.
+FeatureFrame accumulate_temporal(const FeatureFrame& centre, const std::vector<const FeatureFrame*>& neighbours,
+                                 const TemporalSettings& settings, std::vector<std::uint8_t>* reused = nullptr);
+
+}  // namespace camanim::denoise

@@ -1,0 +1,1 @@
+target_sources(camanim_tests PRIVATE test_denoise.cpp test_denoise_job.cpp)

@@ -1,0 +1,104 @@
+// The denoiser on synthetic frames with a known answer: the spatial filter, exact
+// reprojection with rejection, and temporal accumulation.
+#include <catch2/catch.hpp>
+
+#include "camanim/base/errors.hpp"
+#include "camanim/denoise/atrous_filter.hpp"
+#include "camanim/denoise/temporal.hpp"
+#include "denoise/synthetic_frames.hpp"
+
+using namespace camanim;
+using namespace camanim::denoise;
+using camanim::testing::synthetic_frame;
+
+namespace {
+
+float mean_squared_error(const std::vector<glm::vec3>& values, const std::vector<glm::vec3>& truth) {
+  double sum = 0.0;
+  for (std::size_t p = 0; p < values.size(); ++p) sum += static_cast<double>(glm::dot(values[p] - truth[p], values[p] - truth[p])) / 3.0;
+  return static_cast<float>(sum / static_cast<double>(values.size()));
+}
+
+}  // namespace
+
+TEST_CASE("denoise: the a-trous filter removes most noise and keeps a depth edge", "[unit][denoise]") {
+  const FeatureFrame truth = synthetic_frame(64, 40, {0, 0, 0}, true, 0.0f, 1);
+  const FeatureFrame noisy = synthetic_frame(64, 40, {0, 0, 0}, true, 0.2f, 1);
+  const std::vector<glm::vec3> filtered = filter_spatial(noisy, {});
+  const float before = mean_squared_error(noisy.irradiance, truth.irradiance);
+  const float after = mean_squared_error(filtered, truth.irradiance);
+  CHECK(before > 0.03f);
+  CHECK(after < 0.1f * before);
+  // Wall pixels next to the board (irradiance 2 against about 0.5) must not take its light.
+  double edge_error = 0.0;
+  int edge_pixels = 0;
+  for (int y = 0; y < truth.height; ++y)
+    for (int x = 1; x + 1 < truth.width; ++x) {
+      const auto p = static_cast<std::size_t>(y * truth.width + x);
+      const bool edge = std::abs(truth.depth[p] - truth.depth[p - 1]) > 1.0f || std::abs(truth.depth[p] - truth.depth[p + 1]) > 1.0f;
+      if (!edge) continue;
+      edge_error += std::abs(filtered[p].x - truth.irradiance[p].x);
+      ++edge_pixels;
+    }
+  REQUIRE(edge_pixels > 40);
+  CHECK(edge_error / edge_pixels < 0.08);
+}
+
+TEST_CASE("denoise: zero iterations leave the frame as it is", "[unit][denoise]") {
+  const FeatureFrame noisy = synthetic_frame(16, 12, {0, 0, 0}, true, 0.2f, 2);
+  SpatialSettings settings;
+  settings.iterations = 0;
+  CHECK(filter_spatial(noisy, settings) == noisy.irradiance);
+}
+
+TEST_CASE("denoise: reprojection through depth and the poses is exact and rejects disocclusions", "[unit][denoise]") {
+  const FeatureFrame target = synthetic_frame(64, 40, {0, 0, 0}, true, 0.0f, 3);
+  const FeatureFrame source = synthetic_frame(64, 40, {0.3, 0.05, 0.1}, true, 0.0f, 4);
+  TemporalSettings settings;
+  const Reprojected reprojected = reproject(target, source, source.irradiance, &source.variance, settings);
+  int valid = 0, ghosts = 0, rejected_wall = 0;
+  double error = 0.0;
+  for (std::size_t p = 0; p < target.pixels(); ++p) {
+    const bool on_board = target.depth[p] < 4.0f;
+    if (reprojected.valid[p] == 0) {
+      if (!on_board) ++rejected_wall;
+      continue;
+    }
+    ++valid;
+    error += std::abs(reprojected.value[p].x - target.irradiance[p].x);
+    // The board's light on a wall pixel would be a ghost.
+    if (!on_board && reprojected.value[p].x > 1.0f) ++ghosts;
+  }
+  CHECK(valid > static_cast<int>(target.pixels() * 8 / 10));
+  CHECK(error / valid < 0.01);
+  CHECK(ghosts == 0);
+  CHECK(rejected_wall > 20);  // wall the board hides in the source frame (and the border)
+}
+
+TEST_CASE("denoise: temporal accumulation divides the noise by the frames reused", "[unit][denoise]") {
+  const FeatureFrame truth = synthetic_frame(48, 32, {0, 0, 0}, false, 0.0f, 5);
+  const FeatureFrame centre = synthetic_frame(48, 32, {0, 0, 0}, false, 0.2f, 6);
+  std::vector<FeatureFrame> others;
+  for (int k = 1; k <= 4; ++k)
+    others.push_back(synthetic_frame(48, 32, {0.02 * k, 0.0, -0.01 * k}, false, 0.2f, 10 + static_cast<std::uint64_t>(k)));
+  std::vector<const FeatureFrame*> neighbours;
+  for (const FeatureFrame& other : others) neighbours.push_back(&other);
+  std::vector<std::uint8_t> reused;
+  const FeatureFrame accumulated = accumulate_temporal(centre, neighbours, {}, &reused);
+  // Interior pixels see all four neighbours.
+  double squared = 0.0, variance = 0.0;
+  int count = 0;
+  for (int y = 4; y < 28; ++y)
+    for (int x = 4; x < 40; ++x) {
+      const auto p = static_cast<std::size_t>(y * 48 + x);
+      REQUIRE(reused[p] == 4);
+      const float d = accumulated.irradiance[p].x - truth.irradiance[p].x;
+      squared += d * d;
+      variance += accumulated.variance[p];
+      ++count;
+    }
+  const double mse = squared / count;
+  CHECK(mse < 0.04 / 4.0);  // five frames' noise: 0.04 / 5 plus a little resampling blur
+  CHECK(mse > 0.04 / 12.0);
+  CHECK(variance / count < 0.04 / 4.0);
+}
