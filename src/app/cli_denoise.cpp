@@ -41,6 +41,10 @@ void add_denoise_command(CLI::App& app, CommandAction& action) {
                       "Edge-stopping on luminance, in standard deviations of the noise (larger = smoother)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  command->add_option("--firefly-sigma", settings.firefly_sigma,
+                      "Clamp pixels brighter than their neighbours' mean + K deviations (0 = off)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
   command->add_option("--max-view-angle", settings.temporal.max_view_angle_degrees,
                       "Temporal: degrees the view direction of a point may change for its light to be reused")
       ->check(CLI::Range(0.0, 180.0))

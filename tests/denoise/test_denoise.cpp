@@ -102,3 +102,15 @@ TEST_CASE("denoise: temporal accumulation divides the noise by the frames reused
   CHECK(mse > 0.04 / 12.0);
   CHECK(variance / count < 0.04 / 4.0);
 }
+
+TEST_CASE("denoise: a single-pixel spike is clamped, ordinary noise is not", "[unit][denoise]") {
+  FeatureFrame frame = synthetic_frame(32, 24, {0, 0, 0}, false, 0.05f, 7);
+  const std::size_t spike = 12 * 32 + 16;
+  frame.irradiance[spike] = glm::vec3(50.0f);
+  const std::size_t clamped = clamp_fireflies(frame, 3.0f);
+  CHECK(frame.irradiance[spike].x < 1.0f);
+  CHECK(clamped >= 1);
+  CHECK(clamped < 32 * 24 / 50);  // Gaussian noise passes mean + 3 deviations rarely
+  FeatureFrame untouched = synthetic_frame(32, 24, {0, 0, 0}, false, 0.05f, 7);
+  CHECK(clamp_fireflies(untouched, 0.0f) == 0);
+}

@@ -9,6 +9,7 @@ std::string describe_denoise_settings(const DenoiseSettings& settings) {
   const TemporalSettings& t = settings.temporal;
   KeyValueText text;
   text.add("denoise", "atrous")
+      .add("firefly_sigma", format_double(settings.firefly_sigma))
       .add("iterations", std::to_string(s.iterations))
       .add("sigma_luminance", format_double(s.sigma_luminance))
       .add("sigma_normal", format_double(s.sigma_normal))
@@ -41,9 +42,10 @@ DenoisedFrame denoise_frame(const FeatureFrame& centre, const FrameBuffer& origi
 }
 
 FrameBuffer denoise_buffer(const FrameBuffer& buffer, const FrameCamera& camera, bool transparent,
-                           const SpatialSettings& settings) {
-  const FeatureFrame frame = make_feature_frame(buffer, camera, transparent, "render --denoise");
-  return remodulate(frame, filter_spatial(frame, settings), buffer);
+                           const DenoiseSettings& settings) {
+  FeatureFrame frame = make_feature_frame(buffer, camera, transparent, "render --denoise");
+  clamp_fireflies(frame, settings.firefly_sigma);
+  return remodulate(frame, filter_spatial(frame, settings.spatial), buffer);
 }
 
 }  // namespace camanim::denoise

@@ -14,6 +14,7 @@
 namespace camanim::denoise {
 
 struct DenoiseSettings {
+  float firefly_sigma = 3.0f;  // clamp_fireflies() k, applied to every frame read; 0 = off
   SpatialSettings spatial;
   TemporalSettings temporal;
 };
@@ -34,6 +35,6 @@ DenoisedFrame denoise_frame(const FeatureFrame& centre, const FrameBuffer& origi
 // The in-memory form for `render --denoise`: spatial only, on a buffer that holds
 // the depth, normal and albedo AOVs (and ideally variance).
 FrameBuffer denoise_buffer(const FrameBuffer& buffer, const FrameCamera& camera, bool transparent,
-                           const SpatialSettings& settings);
+                           const DenoiseSettings& settings);
 
 }  // namespace camanim::denoise

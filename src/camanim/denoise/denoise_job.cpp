@@ -27,13 +27,14 @@ struct LoadedFrame {
   FeatureFrame features;
 };
 
-std::shared_ptr<const LoadedFrame> load_frame(const fs::path& file) {
+std::shared_ptr<const LoadedFrame> load_frame(const fs::path& file, float firefly_sigma) {
   auto loaded = std::make_shared<LoadedFrame>();
   loaded->stored = denoise::read_stored_frame(file);
   const FrameBuffer& buffer = loaded->stored.buffer;
   loaded->features = denoise::make_feature_frame(
       buffer, denoise::camera_from_metadata(loaded->stored.metadata, buffer.width, buffer.height),
       loaded->stored.transparent, file.string());
+  denoise::clamp_fireflies(loaded->features, firefly_sigma);
   return loaded;
 }
 
@@ -110,7 +111,7 @@ DenoiseReport run_denoise_job(const DenoiseJob& job, std::ostream& log, bool log
     for (int other = frame - radius; other <= frame + radius; ++other) {
       if (other < 0 || (other != frame && !fs::is_regular_file(input_of(other)))) continue;
       auto& slot = window[other];
-      if (!slot) slot = load_frame(input_of(other));
+      if (!slot) slot = load_frame(input_of(other), job.settings.firefly_sigma);
     }
     const LoadedFrame& centre = *window.at(frame);
     for (const auto& [other, loaded] : window) {

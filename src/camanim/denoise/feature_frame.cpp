@@ -115,6 +115,41 @@ FeatureFrame make_feature_frame(const FrameBuffer& buffer, const FrameCamera& ca
   return frame;
 }
 
+std::size_t clamp_fireflies(FeatureFrame& frame, float k) {
+  if (!(k > 0.0f)) return 0;
+  const std::vector<glm::vec3> original = frame.irradiance;
+  std::size_t clamped = 0;
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x) {
+      const auto p = static_cast<std::size_t>(y * frame.width + x);
+      if (!frame.surface(p)) continue;
+      float sum = 0.0f, squares = 0.0f;
+      int count = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int qx = x + dx, qy = y + dy;
+          if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= frame.width || qy >= frame.height) continue;
+          const auto q = static_cast<std::size_t>(qy * frame.width + qx);
+          if (!frame.surface(q)) continue;
+          const float l = luminance(original[q]);
+          sum += l;
+          squares += l * l;
+          ++count;
+        }
+      if (count < 3) continue;
+      const float mean = sum / static_cast<float>(count);
+      const float deviation = std::sqrt(std::max(0.0f, squares / static_cast<float>(count) - mean * mean));
+      const float bound = mean + k * deviation;
+      const float l = luminance(original[p]);
+      if (!(l > bound) || !(bound > 0.0f)) continue;
+      const float scale = bound / l;
+      frame.irradiance[p] = original[p] * scale;
+      frame.variance[p] *= scale * scale;
+      ++clamped;
+    }
+  return clamped;
+}
+
 FrameBuffer remodulate(const FeatureFrame& frame, const std::vector<glm::vec3>& irradiance, const FrameBuffer& original) {
   FrameBuffer result = original;
   for (std::size_t p = 0; p < frame.pixels(); ++p) {

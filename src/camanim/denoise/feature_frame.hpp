@@ -45,6 +45,13 @@ struct FeatureFrame {
 FeatureFrame make_feature_frame(const FrameBuffer& buffer, const FrameCamera& camera, bool transparent,
                                 const std::string& source);
 
+// Fireflies: a surface pixel whose luminance is above mean + k * deviation of
+// its (up to) eight neighbours' luminance is scaled down to that bound, and its
+// variance with it. A single-pixel spike is far likelier a rare path than
+// detail, and left alone it survives any edge-stopping filter, since no
+// neighbour resembles it. k <= 0 leaves the frame alone. Returns the pixels clamped.
+std::size_t clamp_fireflies(FeatureFrame& frame, float k);
+
 // Remodulates `irradiance` (one value per pixel of `frame`) into a FrameBuffer with
 // associated alpha; the AOVs of `original` are carried over unchanged.
 FrameBuffer remodulate(const FeatureFrame& frame, const std::vector<glm::vec3>& irradiance, const FrameBuffer& original);

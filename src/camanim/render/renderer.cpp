@@ -96,9 +96,14 @@ void shade_eyelight_block(const render::PixelKernel& kernel, int x0, int y0, int
   for (int lane = 0; lane < render::kPacketSize; ++lane) out[lane] = sums[static_cast<std::size_t>(lane)] * inverse_spp;
 }
 
-// Depth, normal and albedo through the pixel centre.
-void write_aovs(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int x, int y,
-                FrameBuffer& buffer, std::uint64_t& rays) {
+// Depth and normal through the pixel centre (so a pixel reprojects exactly);
+// albedo averaged over the pixel's first min(spp, 16) camera samples, the same
+// filtered positions as its colour, so that colour / albedo is consistent at
+// texture and silhouette edges (misses count 0). One sample: the centre ray.
+void write_aovs(const render::PixelKernel& kernel, int x, int y, FrameBuffer& buffer, std::uint64_t& rays) {
+  const RenderScene& scene = kernel.scene();
+  const FrameCamera& camera = kernel.camera();
+  const RenderSettings& settings = kernel.settings();
   const Ray ray = generate_ray(camera, {x + 0.5, y + 0.5});
   const glm::vec3 origin(ray.origin), direction(ray.direction);
   render::TraceHit hit;
@@ -113,7 +118,22 @@ void write_aovs(const RenderScene& scene, const FrameCamera& camera, const Rende
     for (int c = 0; c < 3; ++c) buffer.normal[index * 3 + static_cast<std::size_t>(c)] = n[c];
   }
   if (settings.aov_albedo) {
-    const glm::vec3 a = found ? surface.base_color : glm::vec3(0.0f);
+    glm::vec3 a = found ? surface.base_color : glm::vec3(0.0f);
+    const int samples = std::min(settings.samples_per_pixel(), 16);
+    if (samples > 1) {
+      a = glm::vec3(0.0f);
+      const render::PixelSampler pixel(settings.seed, kernel.frame(), x, y);
+      for (int s = 0; s < samples; ++s) {
+        const SampleStream rng(pixel, s);
+        const glm::vec2 offset = kernel.filter().sample(rng.pixel_filter());
+        const CameraRay sample = render::lens_camera_ray(camera, {x + 0.5 + offset.x, y + 0.5 + offset.y}, rng);
+        render::TraceHit sample_hit;
+        ++rays;
+        if (scene.tracer().intersect(sample.origin, sample.direction, 0.0f, kInfinity, sample_hit))
+          a += render::resolve_surface(scene.geometry(), sample_hit, sample.direction).base_color;
+      }
+      a /= static_cast<float>(samples);
+    }
     for (int c = 0; c < 3; ++c) buffer.albedo[index * 3 + static_cast<std::size_t>(c)] = a[c];
   }
 }
@@ -213,7 +233,7 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
       }
       if (any_aov)
         for (int y = ty; y < y_end; ++y)
-          for (int x = tx; x < x_end; ++x) write_aovs(scene, camera, settings, x, y, buffer, rays);
+          for (int x = tx; x < x_end; ++x) write_aovs(kernel, x, y, buffer, rays);
       total_rays += rays;
       total_nonfinite += nonfinite;
     }
