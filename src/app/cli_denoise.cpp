@@ -49,6 +49,10 @@ void add_denoise_command(CLI::App& app, CommandAction& action) {
                       "Temporal: degrees the view direction of a point may change for its light to be reused")
       ->check(CLI::Range(0.0, 180.0))
       ->capture_default_str();
+  command->add_option("--consistency-sigma", settings.temporal.consistency_sigma,
+                      "Temporal: drop reprojected light more than K deviations from the frame's own 3x3 neighbourhood (0 = off)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
   command->add_option("--tonemap", o->tone_map, "Tone map for 8/16-bit outputs: " + names(kToneMaps))
       ->check(CLI::IsMember(name_list(kToneMaps)))
       ->capture_default_str();

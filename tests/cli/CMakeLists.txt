@@ -93,6 +93,25 @@ if(CAMANIM_RENDERING)
              ${assimp_models}/MissingBin/BoxTextured.gltf paths/orbit.json -o "${render_out}/m_####.png")
   endif()
   set_tests_properties(cli.render_exr_aovs cli.render_pixel PROPERTIES DEPENDS cli.render_small)
+
+  # Denoising (docs/denoise.md): three tiny path-traced frames with the features, then the pass.
+  set(denoise_out ${CMAKE_CURRENT_BINARY_DIR}/denoise_out)
+  cli_test(denoise_help 0 STDOUT "--temporal" ARGS denoise --help)
+  cli_test(denoise_render_features 0 ARGS render scenes/colonnade.glb paths/flythrough.json
+           -o "${denoise_out}/raw_####.exr" --frames 10-12 --resolution 32x18 --integrator path --spp 4 --aov denoise --overwrite)
+  cli_test(denoise_temporal 0 STDERR "denoised 3/3 \\(frame 12, 1 neighbours" ARGS denoise "${denoise_out}/raw_####.exr"
+           -o "${denoise_out}/clean_####.png" --temporal 1 --overwrite)
+  cli_test(denoise_refuses_existing 2 ONE_LINE STDERR "clean_0010.png: exists" ARGS denoise "${denoise_out}/raw_####.exr"
+           -o "${denoise_out}/clean_####.png")
+  cli_test(denoise_no_frames 2 ONE_LINE STDERR "no frames match" ARGS denoise "${denoise_out}/none_####.exr"
+           -o "${denoise_out}/x_####.png")
+  cli_test(denoise_not_exr 2 ONE_LINE STDERR "frame_0005.png: denoise reads EXR frames" ARGS denoise
+           "${render_out}/frame_####.png" --frames 5 -o "${denoise_out}/y_####.png")
+  cli_test(render_denoise 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb paths/flythrough.json
+           -o "${denoise_out}/spatial_####.png" --frames 5 --resolution 32x18 --integrator path --spp 4 --denoise --overwrite)
+  set_tests_properties(cli.denoise_temporal PROPERTIES DEPENDS cli.denoise_render_features)
+  set_tests_properties(cli.denoise_refuses_existing PROPERTIES DEPENDS cli.denoise_temporal)
+  set_tests_properties(cli.denoise_not_exr PROPERTIES DEPENDS cli.render_small)
 endif()
 
 # The JSON Schema in docs/ agrees with camanim's validation (python3-jsonschema).

@@ -95,8 +95,7 @@ std::vector<glm::vec3> filter_spatial(const FeatureFrame& frame, const SpatialSe
                                                 gradient[p].y * static_cast<float>(j * step));
                 exponent += std::abs(frame.depth[p] - frame.depth[q]) /
                             (settings.sigma_depth * expected + 1e-3f * frame.depth[p] * offset);
-                const glm::vec3 albedo_difference = glm::abs(frame.albedo[p] - frame.albedo[q]);
-                exponent += (albedo_difference.x + albedo_difference.y + albedo_difference.z) / settings.sigma_albedo;
+                exponent += factor_difference(frame.factor[p], frame.factor[q]) / settings.sigma_albedo;
                 const float facing = std::max(0.0f, glm::dot(frame.normal[p], frame.normal[q]));
                 w *= std::pow(facing, settings.sigma_normal);
               }

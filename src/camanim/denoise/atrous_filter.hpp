@@ -8,7 +8,7 @@
 // h = (1, 4, 6, 4, 1) / 16 per axis, each tap q of pixel p weighted by
 //   w_z = exp(-|z_p - z_q| / (sigma_depth * |grad z_p . (p - q)| + 1e-3 z_p |p - q|))
 //   w_n = max(0, n_p . n_q)^sigma_normal
-//   w_a = exp(-|a_p - a_q|_1 / sigma_albedo)
+//   w_a = exp(-factor_difference(a_p, a_q) / sigma_albedo)   (relative albedo difference)
 //   w_l = exp(-|l_p - l_q| / (sigma_luminance * sqrt(g3x3(var_p)) + 1e-6))
 // (l luminance, g3x3 a 3x3 Gaussian); the variance is carried through each
 // iteration as sum (h w)^2 var_q / (sum h w)^2. Pixels without a surface are
@@ -26,7 +26,7 @@ namespace camanim::denoise {
 
 struct SpatialSettings {
   int iterations = 5;  // 0 = no filtering; the footprint is 4 * 2^iterations pixels wide
-  float sigma_luminance = 4.0f;
+  float sigma_luminance = 2.0f;  // chosen by measured error (docs/denoise.md); SVGF uses 4 at 1 spp
   float sigma_normal = 128.0f;
   float sigma_depth = 1.0f;
   float sigma_albedo = 0.1f;

@@ -20,7 +20,8 @@ std::string describe_denoise_settings(const DenoiseSettings& settings) {
     text.add("max_plane_distance", format_double(t.max_plane_distance))
         .add("min_normal_cosine", format_double(t.min_normal_cosine))
         .add("max_albedo_difference", format_double(t.max_albedo_difference))
-        .add("max_view_angle", format_double(t.max_view_angle_degrees));
+        .add("max_view_angle", format_double(t.max_view_angle_degrees))
+        .add("consistency_sigma", format_double(t.consistency_sigma));
   return text.str();
 }
 

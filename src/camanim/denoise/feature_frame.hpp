@@ -2,6 +2,7 @@
 // albedo, its variance, the guide features and the exact camera of the frame.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <vector>
 
@@ -69,5 +70,13 @@ struct StoredFrame {
 StoredFrame read_stored_frame(const std::filesystem::path& file);
 
 float luminance(const glm::vec3& c);
+
+// How far apart two demodulation factors are: max over channels of |a - b| / max(a, b).
+// Relative, because light that does not scale with albedo (specular, ambient
+// occlusion) moved between pixels is scaled by the ratio of their factors.
+inline float factor_difference(const glm::vec3& a, const glm::vec3& b) {
+  const glm::vec3 d = glm::abs(a - b) / glm::max(glm::max(a, b), glm::vec3(1e-6f));
+  return std::max(d.x, std::max(d.y, d.z));
+}
 
 }  // namespace camanim::denoise

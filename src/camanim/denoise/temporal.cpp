@@ -1,5 +1,6 @@
 #include "camanim/denoise/temporal.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <tbb/blocked_range.h>
@@ -52,9 +53,7 @@ Reprojected reproject(const FeatureFrame& target, const FeatureFrame& source, co
           const glm::dvec3 tap_point = world_point(source, qx, qy);
           if (std::abs(glm::dot(glm::dvec3(normal), tap_point - point)) > tolerance) continue;
           if (glm::dot(normal, source.normal[q]) < settings.min_normal_cosine) continue;
-          const glm::vec3 albedo_difference = glm::abs(target.albedo[p] - source.albedo[q]);
-          if (std::max({albedo_difference.x, albedo_difference.y, albedo_difference.z}) > settings.max_albedo_difference)
-            continue;
+          if (factor_difference(target.factor[p], source.factor[q]) > settings.max_albedo_difference) continue;
           const float w = ((tap & 1) != 0 ? fu : 1.0f - fu) * ((tap >> 1) != 0 ? fv : 1.0f - fv);
           if (!(w > 0.0f)) continue;
           sum += w * source_values[q];
@@ -70,9 +69,42 @@ Reprojected reproject(const FeatureFrame& target, const FeatureFrame& source, co
   return result;
 }
 
+namespace {
+
+// Mean and variance of the luminance over each surface pixel's 3x3 surface neighbours (itself included).
+void neighbourhood_statistics(const FeatureFrame& frame, std::vector<float>& mean, std::vector<float>& variance) {
+  mean.assign(frame.pixels(), 0.0f);
+  variance.assign(frame.pixels(), 0.0f);
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x) {
+      const auto p = static_cast<std::size_t>(y * frame.width + x);
+      if (!frame.surface(p)) continue;
+      float sum = 0.0f, squares = 0.0f;
+      int count = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int qx = x + dx, qy = y + dy;
+          if (qx < 0 || qy < 0 || qx >= frame.width || qy >= frame.height) continue;
+          const auto q = static_cast<std::size_t>(qy * frame.width + qx);
+          if (!frame.surface(q)) continue;
+          const float l = luminance(frame.irradiance[q]);
+          sum += l;
+          squares += l * l;
+          ++count;
+        }
+      mean[p] = sum / static_cast<float>(count);
+      variance[p] = std::max(0.0f, squares / static_cast<float>(count) - mean[p] * mean[p]);
+    }
+}
+
+}  // namespace
+
 FeatureFrame accumulate_temporal(const FeatureFrame& centre, const std::vector<const FeatureFrame*>& neighbours,
                                  const TemporalSettings& settings, std::vector<std::uint8_t>* reused) {
   const std::size_t pixels = centre.pixels();
+  std::vector<float> local_mean, local_variance;
+  const bool check = settings.consistency_sigma > 0.0f;
+  if (check) neighbourhood_statistics(centre, local_mean, local_variance);
   std::vector<glm::vec3> sum = centre.irradiance;
   std::vector<float> variance_sum = centre.variance;
   std::vector<std::uint8_t> count(pixels, 0);
@@ -81,6 +113,9 @@ FeatureFrame accumulate_temporal(const FeatureFrame& centre, const std::vector<c
     const Reprojected reprojected = reproject(centre, *neighbour, neighbour->irradiance, &neighbour->variance, settings);
     for (std::size_t p = 0; p < pixels; ++p) {
       if (reprojected.valid[p] == 0) continue;
+      if (check && std::abs(luminance(reprojected.value[p]) - local_mean[p]) >
+                       settings.consistency_sigma * std::sqrt(local_variance[p] + reprojected.variance[p]))
+        continue;
       sum[p] += reprojected.value[p];
       variance_sum[p] += reprojected.variance[p];
       ++count[p];

@@ -10,7 +10,8 @@
 //   - q has a surface, and X lies on q's tangent plane: |n_p . (X_q - X)| <=
 //     max_plane_distance * depth_p (disocclusions, silhouettes);
 //   - n_p . n_q >= min_normal_cosine (creases, the other side of a thin wall);
-//   - max_c |a_p - a_q| <= max_albedo_difference (texture and material edges);
+//   - the demodulation factors (albedo) differ by at most max_albedo_difference,
+//     relatively (factor_difference(); texture and material edges);
 // and the whole source frame is skipped for p when the directions from the two
 // camera positions to X differ by more than max_view_angle_degrees: without a
 // separate specular AOV this keeps view-dependent light (highlights,
@@ -33,6 +34,9 @@ struct TemporalSettings {
   float min_normal_cosine = 0.9f;
   float max_albedo_difference = 0.1f;
   float max_view_angle_degrees = 10.0f;
+  // accumulate_temporal(): a reprojected value whose luminance is more than k
+  // deviations from the centre frame's 3x3 neighbourhood is dropped; 0 = off.
+  float consistency_sigma = 2.0f;
 };
 
 // `source_values` (one per source pixel) resampled at the target's pixels;
@@ -48,7 +52,13 @@ Reprojected reproject(const FeatureFrame& target, const FeatureFrame& source, co
 
 // The centre frame with its irradiance replaced by the equal-weight mean of its
 // own and every neighbour's reprojected irradiance (neighbours rendered with the
-// same samples per pixel), and its variance by that mean's variance. `reused`,
+// same samples per pixel), and its variance by that mean's variance. Besides the
+// geometric tests, a reprojected value r is kept only where
+//   |l(r) - mean_3x3(l)| <= consistency_sigma * sqrt(var_3x3(l) + var(r)),
+// with mean and variance over the centre frame's 3x3 neighbourhood: the
+// neighbourhood clipping of temporal antialiasing (Salvi, "An Excursion in
+// Temporal Supersampling", GDC 2016) used as a rejection test. It catches what
+// the geometry cannot: highlights and reflections that moved with the view. `reused`,
 // when given, receives the number of neighbour frames each pixel took.
 FeatureFrame accumulate_temporal(const FeatureFrame& centre, const std::vector<const FeatureFrame*>& neighbours,
                                  const TemporalSettings& settings, std::vector<std::uint8_t>* reused = nullptr);
