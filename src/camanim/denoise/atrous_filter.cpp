@@ -96,8 +96,10 @@ std::vector<glm::vec3> filter_spatial(const FeatureFrame& frame, const SpatialSe
                 exponent += std::abs(frame.depth[p] - frame.depth[q]) /
                             (settings.sigma_depth * expected + 1e-3f * frame.depth[p] * offset);
                 exponent += factor_difference(frame.factor[p], frame.factor[q]) / settings.sigma_albedo;
-                const float facing = std::max(0.0f, glm::dot(frame.normal[p], frame.normal[q]));
-                w *= std::pow(facing, settings.sigma_normal);
+                // max(0, n_p . n_q)^sigma_normal, folded into the one exp().
+                const float facing = glm::dot(frame.normal[p], frame.normal[q]);
+                if (!(facing > 0.0f)) continue;
+                exponent -= settings.sigma_normal * std::log(facing);
               }
               w *= std::exp(-exponent);
             }
