@@ -3,6 +3,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/cli_common.hpp"
 #include "camanim/base/errors.hpp"
 
 namespace camanim::app {
@@ -10,24 +11,12 @@ namespace camanim::app {
 namespace {
 
 
-std::string names(const auto& table) {
-  std::string text;
-  for (const auto& info : table) text += (text.empty() ? "" : "|") + std::string(info.name);
-  return text;
-}
-
 std::string integrator_help() {
   std::string text = "Integrator:";
   for (const IntegratorInfo& info : kIntegrators)
     text += "\n  " + std::string(info.name) + " (default spp " + std::to_string(info.default_spp) + "): " +
             std::string(info.help);
   return text;
-}
-
-std::vector<std::string> name_list(const auto& table) {
-  std::vector<std::string> list;
-  for (const auto& info : table) list.emplace_back(info.name);
-  return list;
 }
 
 std::pair<int, int> parse_pair(const std::string& text, char separator, const std::string& option) {
@@ -58,9 +47,12 @@ void apply_shot_options(ShotOptions& o) {
     if (aov == "depth") shot.settings.aov_depth = true;
     else if (aov == "normal") shot.settings.aov_normal = true;
     else if (aov == "albedo") shot.settings.aov_albedo = true;
+    else if (aov == "variance") shot.settings.aov_variance = true;
+    else if (aov == "denoise")
+      shot.settings.aov_depth = shot.settings.aov_normal = shot.settings.aov_albedo = shot.settings.aov_variance = true;
     else if (aov == "alpha") shot.output.write_alpha = true;
     else if (!aov.empty())
-      throw InputError(located_message("", "--aov", "unknown '" + aov + "' (expected depth, normal, albedo, alpha)"));
+      throw InputError(located_message("", "--aov", "unknown '" + aov + "' (expected depth, normal, albedo, variance, denoise, alpha)"));
   }
   EnvironmentSettings& environment = shot.settings.lighting.environment;
   environment = environment_from_text(o.environment, environment);
@@ -126,7 +118,10 @@ void add_shot_options(CLI::App* command, ShotOptions& options) {
       ->check(CLI::Range(0, 4096))
       ->capture_default_str();
   command->add_option("--seed", shot.settings.seed, "Random seed")->capture_default_str();
-  command->add_option("--aov", o->aovs, "Extra outputs: depth,normal,albedo,alpha (EXR channels, or .<aov>.exr files)");
+  command->add_option("--aov", o->aovs, "Extra outputs: depth,normal,albedo,variance,alpha, or denoise for the first four (EXR channels, or .<aov>.exr files)");
+  command->add_flag("--denoise", shot.denoise,
+                    "Denoise each frame spatially before writing it (feature-guided à-trous, docs/denoise.md); "
+                    "for reuse along the path render EXR with --aov denoise and run camanim denoise --temporal");
   command->add_option("--tonemap", o->tone_map, "Tone map for 8/16-bit outputs: " + names(kToneMaps))
       ->check(CLI::IsMember(name_list(kToneMaps)))
       ->capture_default_str();

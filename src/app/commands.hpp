@@ -24,6 +24,7 @@ void add_preview_command(CLI::App& app, CommandAction& action);
 void add_status_command(CLI::App& app, CommandAction& action);
 void add_farm_command(CLI::App& app, CommandAction& action);
 void add_encode_command(CLI::App& app, CommandAction& action);
+void add_denoise_command(CLI::App& app, CommandAction& action);
 
 #endif
 

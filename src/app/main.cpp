@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   camanim::app::add_status_command(app, action);
   camanim::app::add_farm_command(app, action);
   camanim::app::add_encode_command(app, action);
+  camanim::app::add_denoise_command(app, action);
 
 #endif
 

@@ -4,6 +4,7 @@
 
 #include "camanim/base/hash.hpp"
 #include "camanim/base/text.hpp"
+#include "camanim/denoise/denoise.hpp"
 
 namespace camanim {
 
@@ -52,6 +53,7 @@ std::string shot_settings_text(const ShotPlan& plan, std::string_view extra) {
       .add("resolution", std::to_string(plan.width()) + "x" + std::to_string(plan.height()))
       .add("scene_index", std::to_string(spec.scene_index));
   if (spec.batches > 1) text.add("batches", std::to_string(spec.batches));
+  if (spec.denoise && spec.batches <= 1) text.append(denoise::describe_denoise_settings({}));
   return text.append(extra).add("version", CAMANIM_VERSION).str();
 }
 

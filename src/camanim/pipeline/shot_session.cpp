@@ -1,6 +1,7 @@
 #include "camanim/pipeline/shot_session.hpp"
 
 #include "camanim/pipeline/shot_fingerprint.hpp"
+#include "camanim/denoise/denoise.hpp"
 
 namespace camanim {
 
@@ -43,6 +44,17 @@ RenderedFrame ShotSession::render(int frame, std::uint64_t seed) const {
   RenderSettings settings = settings_;
   settings.seed = seed;
   const int batches = plan_.spec().batches;
+  if (batches <= 1 && plan_.spec().denoise) {
+    RenderSettings with_features = settings;
+    with_features.aov_depth = with_features.aov_normal = with_features.aov_albedo = with_features.aov_variance = true;
+    FrameBuffer image = render_frame(render_scene(), result.camera, with_features, frame, &result.stats);
+    result.image = denoise::denoise_buffer(image, result.camera, settings.transparent_background, {});
+    if (!settings.aov_depth) result.image.depth.clear();
+    if (!settings.aov_normal) result.image.normal.clear();
+    if (!settings.aov_albedo) result.image.albedo.clear();
+    if (!settings.aov_variance) result.image.variance.clear();
+    return result;
+  }
   if (batches <= 1) {
     result.image = render_frame(render_scene(), result.camera, settings, frame, &result.stats);
     return result;

@@ -1,5 +1,7 @@
 #include "camanim/render/renderer.hpp"
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -95,9 +97,14 @@ void shade_eyelight_block(const render::PixelKernel& kernel, int x0, int y0, int
   for (int lane = 0; lane < render::kPacketSize; ++lane) out[lane] = sums[static_cast<std::size_t>(lane)] * inverse_spp;
 }
 
-// Depth, normal and albedo through the pixel centre.
-void write_aovs(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int x, int y,
-                FrameBuffer& buffer, std::uint64_t& rays) {
+// Depth and normal through the pixel centre (so a pixel reprojects exactly);
+// albedo averaged over the pixel's first min(spp, 16) camera samples, the same
+// filtered positions as its colour, so that colour / albedo is consistent at
+// texture and silhouette edges (misses count 0). One sample: the centre ray.
+void write_aovs(const render::PixelKernel& kernel, int x, int y, FrameBuffer& buffer, std::uint64_t& rays) {
+  const RenderScene& scene = kernel.scene();
+  const FrameCamera& camera = kernel.camera();
+  const RenderSettings& settings = kernel.settings();
   const Ray ray = generate_ray(camera, {x + 0.5, y + 0.5});
   const glm::vec3 origin(ray.origin), direction(ray.direction);
   render::TraceHit hit;
@@ -112,9 +119,50 @@ void write_aovs(const RenderScene& scene, const FrameCamera& camera, const Rende
     for (int c = 0; c < 3; ++c) buffer.normal[index * 3 + static_cast<std::size_t>(c)] = n[c];
   }
   if (settings.aov_albedo) {
-    const glm::vec3 a = found ? surface.base_color : glm::vec3(0.0f);
+    glm::vec3 a = found ? surface.base_color : glm::vec3(0.0f);
+    const int samples = std::min(settings.samples_per_pixel(), 16);
+    if (samples > 1) {
+      a = glm::vec3(0.0f);
+      const render::PixelSampler pixel(settings.seed, kernel.frame(), x, y);
+      for (int s = 0; s < samples; ++s) {
+        const SampleStream rng(pixel, s);
+        const glm::vec2 offset = kernel.filter().sample(rng.pixel_filter());
+        const CameraRay sample = render::lens_camera_ray(camera, {x + 0.5 + offset.x, y + 0.5 + offset.y}, rng);
+        render::TraceHit sample_hit;
+        ++rays;
+        if (scene.tracer().intersect(sample.origin, sample.direction, 0.0f, kInfinity, sample_hit))
+          a += render::resolve_surface(scene.geometry(), sample_hit, sample.direction).base_color;
+      }
+      a /= static_cast<float>(samples);
+    }
     for (int c = 0; c < 3; ++c) buffer.albedo[index * 3 + static_cast<std::size_t>(c)] = a[c];
   }
+}
+
+// A pixel's spp samples in up to four consecutive blocks (the same samples as one
+// range) and the variance of their mean's luminance from the spread of the block
+// means: s^2 / blocks. Blocks of a scrambled Sobol sequence are each stratified, so
+// this overestimates slightly, which only makes a denoiser more careful. 0 for spp < 2.
+float add_samples_with_variance(const render::PixelKernel& kernel, int x, int y, int spp, render::SampleSums& sums) {
+  const int blocks = std::min(spp, 4);
+  std::array<float, 4> means{};
+  for (int b = 0; b < blocks; ++b) {
+    render::SampleSums part;
+    kernel.add_samples(x, y, spp * b / blocks, spp * (b + 1) / blocks, part);
+    means[static_cast<std::size_t>(b)] = render::luminance(part.radiance) / static_cast<float>(std::max(part.count, 1));
+    sums.radiance += part.radiance;
+    sums.covered += part.covered;
+    sums.count += part.count;
+    sums.rays += part.rays;
+    sums.nonfinite += part.nonfinite;
+  }
+  if (blocks < 2) return 0.0f;
+  float mean = 0.0f;
+  for (int b = 0; b < blocks; ++b) mean += means[static_cast<std::size_t>(b)];
+  mean /= static_cast<float>(blocks);
+  float squares = 0.0f;
+  for (int b = 0; b < blocks; ++b) squares += (means[static_cast<std::size_t>(b)] - mean) * (means[static_cast<std::size_t>(b)] - mean);
+  return squares / static_cast<float>((blocks - 1) * blocks);
 }
 
 void store(FrameBuffer& buffer, int x, int y, const glm::vec4& rgba) {
@@ -135,6 +183,8 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
   if (settings.aov_depth) buffer.depth.resize(pixels);
   if (settings.aov_normal) buffer.normal.resize(pixels * 3);
   if (settings.aov_albedo) buffer.albedo.resize(pixels * 3);
+  const bool variance = settings.aov_variance && !settings.adaptive_sampling() && settings.integrator != Integrator::eyelight;
+  if (variance) buffer.variance.resize(pixels);
 
   const render::PixelKernel kernel(scene, camera, settings, frame);
   const int tiles_x = (camera.width + kTileSize - 1) / kTileSize;
@@ -185,7 +235,11 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
         for (int y = ty; y < y_end; ++y)
           for (int x = tx; x < x_end; ++x) {
             render::SampleSums sums;
-            kernel.add_samples(x, y, 0, spp, sums);
+            if (variance)
+              buffer.variance[static_cast<std::size_t>(y) * static_cast<std::size_t>(camera.width) + static_cast<std::size_t>(x)] =
+                  add_samples_with_variance(kernel, x, y, spp, sums);
+            else
+              kernel.add_samples(x, y, 0, spp, sums);
             store(buffer, x, y, sums.mean());
             rays += sums.rays;
             nonfinite += sums.nonfinite;
@@ -193,7 +247,7 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
       }
       if (any_aov)
         for (int y = ty; y < y_end; ++y)
-          for (int x = tx; x < x_end; ++x) write_aovs(scene, camera, settings, x, y, buffer, rays);
+          for (int x = tx; x < x_end; ++x) write_aovs(kernel, x, y, buffer, rays);
       total_rays += rays;
       total_nonfinite += nonfinite;
     }
