@@ -26,7 +26,7 @@ void add_sample_command(CLI::App& app, CommandAction& action) {
       "sample", "Print one line per frame: frame, time, position, rotation [x,y,z,w], vfov, speed");
   command->add_option("PATH", job->path_file, "Camera path file (JSON)")->required();
   command->add_option("--fps", job->fps, "Frames per second (default: the path's fps)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxFps));
   command->add_option("--format", job->format, "Output format")
       ->check(CLI::IsMember({"jsonl", "csv"}))
       ->capture_default_str();

@@ -74,7 +74,10 @@ double adaptive_length(const CubicSegment<glm::dvec3>& cubic, double u0, double 
   const double mid = 0.5 * (u0 + u1);
   const double left = gauss_legendre(cubic, u0, mid);
   const double right = gauss_legendre(cubic, mid, u1);
-  if (depth <= 0 || std::abs(left + right - whole) <= 1e-14 * std::max(1.0, std::abs(whole))) return left + right;
+  // A non-finite estimate cannot improve by refining; 2^20 evaluations of NaN were a hang.
+  if (depth <= 0 || !std::isfinite(left + right) ||
+      std::abs(left + right - whole) <= 1e-14 * std::max(1.0, std::abs(whole)))
+    return left + right;
   return adaptive_length(cubic, u0, mid, left, depth - 1) + adaptive_length(cubic, mid, u1, right, depth - 1);
 }
 

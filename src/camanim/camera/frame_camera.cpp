@@ -21,6 +21,17 @@ FrameCamera oriented_camera(const glm::dvec3& origin, const Quat& rotation, int 
 
 }  // namespace
 
+bool is_renderable(const FrameCamera& camera) {
+  constexpr double kMaxExtent = 1e16;
+  const auto finite = [](const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  if (!finite(camera.origin) || !finite(camera.right) || !finite(camera.up) || !finite(camera.forward)) return false;
+  if (!(glm::length(camera.forward) > 0.5)) return false;  // a basis, not a degenerate one
+  const double reach = glm::length(camera.origin) + camera.aperture_radius;
+  return reach <= kMaxExtent && std::isfinite(camera.tan_half_vfov) && camera.tan_half_vfov > 0.0 &&
+         std::isfinite(camera.half_height) && std::isfinite(camera.aperture_radius) && camera.aperture_radius >= 0.0 &&
+         std::isfinite(camera.focus_distance) && (camera.aperture_radius == 0.0 || camera.focus_distance > 0.0);
+}
+
 FrameCamera make_frame_camera(const CameraPose& pose, int width, int height) {
   FrameCamera camera = oriented_camera(pose.position, pose.rotation, width, height);
   camera.projection = Projection::perspective;

@@ -35,6 +35,11 @@ struct Ray {
   glm::dvec3 direction;  // unit length
 };
 
+// Whether every ray this camera generates is finite and well inside what the
+// ray tracer accepts (Embree asserts on rays with components beyond ~1.8e19
+// in float): finite basis and lens, origin and lens within 1e16 metres.
+bool is_renderable(const FrameCamera& camera);
+
 // A camera for `pose` at the given resolution (perspective, pinhole).
 FrameCamera make_frame_camera(const CameraPose& pose, int width, int height);
 

@@ -1,5 +1,6 @@
 #include "camanim/path/path_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -49,11 +50,28 @@ TimingOptions parse_timing(const Json& top, const std::string& source) {
   const JsonObject reader(value, source, "timing", {"mode", "ease_in", "ease_out"});
   if (!reader.has("mode")) reader.fail("mode", "missing (keys or constant-speed)");
   timing.mode = mode_from_string(reader.string("mode"), "timing.mode");
-  timing.ease_in = reader.number_or("ease_in", 0.0);
-  timing.ease_out = reader.number_or("ease_out", 0.0);
+  timing.ease_in = reader.number_or("ease_in", 0.0, -kMaxPathTime, kMaxPathTime);
+  timing.ease_out = reader.number_or("ease_out", 0.0, -kMaxPathTime, kMaxPathTime);
   if (timing.ease_in < 0.0) reader.fail("ease_in", "must be >= 0 seconds");
   if (timing.ease_out < 0.0) reader.fail("ease_out", "must be >= 0 seconds");
   return timing;
+}
+
+// A 3-vector whose components all lie within kMaxPathCoordinate.
+glm::dvec3 bounded_vec3(const JsonObject& reader, std::string_view field) {
+  const glm::dvec3 v = reader.vec3(field);
+  for (int i = 0; i < 3; ++i)
+    if (!(std::abs(v[i]) <= kMaxPathCoordinate))
+      reader.fail(field, "element " + std::to_string(i) + " is " + format_double(v[i]) + ", beyond the " +
+                             format_double(kMaxPathCoordinate) + " accepted");
+  return v;
+}
+
+double bounded_time(const JsonObject& reader, std::string_view field) {
+  const double t = reader.number(field);
+  if (!(std::abs(t) <= kMaxPathTime))
+    reader.fail(field, format_double(t) + " s is beyond the " + format_double(kMaxPathTime) + " s accepted");
+  return t;
 }
 
 Quat parse_rotation(const JsonObject& reader, std::vector<std::string>& warnings,
@@ -76,8 +94,8 @@ PathKeyframe parse_keyframe(const Json& value, std::size_t index, const CameraPa
   PathKeyframe keyframe;
   if (!reader.has("time")) reader.fail("time", "missing");
   if (!reader.has("position")) reader.fail("position", "missing");
-  keyframe.key.time = reader.number("time");
-  keyframe.key.position = reader.vec3("position");
+  keyframe.key.time = bounded_time(reader, "time");
+  keyframe.key.position = bounded_vec3(reader, "position");
   if (reader.has("name")) keyframe.name = reader.string("name");
 
   const bool has_rotation = reader.has("rotation");
@@ -89,10 +107,14 @@ PathKeyframe parse_keyframe(const Json& value, std::size_t index, const CameraPa
     if (reader.has("roll")) reader.fail("roll", "only used with look_at");
     keyframe.key.rotation = parse_rotation(reader, warnings, path.source, item);
   } else {
-    const glm::dvec3 target = reader.vec3("look_at");
-    if (reader.has("up")) keyframe.up = reader.vec3("up");
-    keyframe.roll_degrees = reader.number_or("roll", 0.0);
+    const glm::dvec3 target = bounded_vec3(reader, "look_at");
+    if (reader.has("up")) keyframe.up = bounded_vec3(reader, "up");
+    keyframe.roll_degrees = reader.number_or("roll", 0.0, -1e6, 1e6);
     if (target == keyframe.key.position) reader.fail("look_at", "equals the position, so there is no view direction");
+    const double distance = glm::length(target - keyframe.key.position);
+    if (!(distance > kMinLookAtDistance * std::max(1.0, glm::length(keyframe.key.position))))
+      reader.fail("look_at", "is only " + format_double(distance) +
+                                 " m from the position, too close to give a view direction");
     if (!(glm::length(keyframe.up) > 0.0)) reader.fail("up", "must not be the zero vector");
     const double angle = up_view_angle_degrees(keyframe.key.position, target, keyframe.up);
     if (angle < kParallelUpDegrees || angle > 180.0 - kParallelUpDegrees)
@@ -127,6 +149,11 @@ void check_shot(const CameraPath& path) {
     throw InputError(located_message(path.source, "timing",
                                      "ease_in + ease_out (" + format_double(path.timing.ease_in + path.timing.ease_out) +
                                          " s) is longer than the shot (" + format_double(duration) + " s)"));
+  if (!(duration * path.fps <= static_cast<double>(kMaxShotFrames)))
+    throw InputError(located_message(path.source, "keyframes",
+                                     "the shot lasts " + format_double(duration) + " s, which at " +
+                                         format_double(path.fps) + " fps is more than the " +
+                                         std::to_string(kMaxShotFrames) + " frames accepted"));
   if (path.timing.mode == TimingMode::constant_speed && !(ArcLengthTable(track.position_segments()).total_length() > 0.0))
     throw InputError(located_message(path.source, "timing",
                                      "constant-speed needs a path of non-zero length (all positions are equal)"));
@@ -143,7 +170,8 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
                           {"$schema", "description", "fps", "resolution", "ends", "timing", "vfov", "period",
                              "rotation_tangents", "aperture_radius", "focus_distance", "keyframes"});
   path.fps = reader.number_or("fps", path.fps);
-  if (!(path.fps > 0.0 && path.fps <= 1000.0)) reader.fail("fps", "must be in (0, 1000], got " + format_double(path.fps));
+  if (!(path.fps > 0.0 && path.fps <= kMaxFps))
+    reader.fail("fps", "must be in (0, " + format_double(kMaxFps) + "], got " + format_double(path.fps));
   if (reader.has("resolution")) {
     const auto [width, height] = reader.image_size("resolution", 65536);
     path.width = width;
@@ -161,11 +189,14 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
   path.default_vfov = reader.number_or("vfov", path.default_vfov);
   if (!(path.default_vfov > 0.0 && path.default_vfov < 180.0))
     reader.fail("vfov", "must be in (0, 180) degrees, got " + format_double(path.default_vfov));
-  path.aperture_radius = reader.number_or("aperture_radius", 0.0);
+  path.aperture_radius = reader.number_or("aperture_radius", 0.0, -kMaxPathCoordinate, kMaxPathCoordinate);
   if (path.aperture_radius < 0.0) reader.fail("aperture_radius", "must be >= 0 metres");
-  path.focus_distance = reader.number_or("focus_distance", 0.0);
+  path.focus_distance = reader.number_or("focus_distance", 0.0, -kMaxPathCoordinate, kMaxPathCoordinate);
   if (path.aperture_radius > 0.0 && !(path.focus_distance > 0.0))
     reader.fail("focus_distance", "must be > 0 metres when aperture_radius is set");
+  if (path.aperture_radius > 0.0 && path.focus_distance < kMinFocusDistance)
+    reader.fail("focus_distance", "must be at least " + format_double(kMinFocusDistance) + " metres, got " +
+                                      format_double(path.focus_distance));
 
   if (!reader.has("keyframes")) reader.fail("keyframes", "missing");
   const Json& keys = reader.at("keyframes");
@@ -181,7 +212,7 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
   const bool loop = path.track.ends == EndCondition::loop;
   if (loop) {
     if (!reader.has("period")) reader.fail("period", "missing: ends 'loop' needs the loop's duration in seconds");
-    path.track.period = reader.number("period");
+    path.track.period = bounded_time(reader, "period");
     const double span = path.keyframes.back().key.time - path.keyframes.front().key.time;
     if (!(path.track.period > span))
       reader.fail("period", "must be longer than the keyframes' time span (" + format_double(span) + " s), got " +

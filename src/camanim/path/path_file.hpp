@@ -13,6 +13,20 @@
 
 namespace camanim {
 
+// Limits on what a path may describe, so every number stays far from where
+// doubles (and the renderer's floats) lose meaning: positions, targets and
+// times beyond 1e15 are an error, not an abort deep inside the renderer.
+inline constexpr double kMaxPathCoordinate = 1e15;  // metres, any component
+inline constexpr double kMaxPathTime = 1e15;        // seconds, |time| and period
+inline constexpr double kMaxFps = 1000.0;
+// Frames in one shot (frame numbers are ints; 11.5 hours at 24 fps).
+inline constexpr int kMaxShotFrames = 1'000'000;
+// A look_at target must be at least this far from the position, relative to
+// the position's magnitude (and at least this many metres), to give a direction.
+inline constexpr double kMinLookAtDistance = 1e-9;
+// Thin-lens focus distances below this (metres) are not a lens.
+inline constexpr double kMinFocusDistance = 1e-6;
+
 // One keyframe as written, with how its orientation was given (for lint and previews).
 struct PathKeyframe {
   CameraKey key;                      // resolved: rotation from look_at when given

@@ -1,6 +1,7 @@
 #include "camanim/pipeline/shot_plan.hpp"
 
 #include "camanim/base/errors.hpp"
+#include "camanim/base/text.hpp"
 #include "camanim/sequence/frame_list.hpp"
 
 namespace camanim {
@@ -24,6 +25,11 @@ FrameCamera shot_camera(const CameraPath& path, const PathSample& sample, int wi
   FrameCamera camera = make_frame_camera(sample.pose, width, height);
   camera.aperture_radius = path.aperture_radius;
   camera.focus_distance = path.focus_distance;
+  if (!is_renderable(camera))
+    throw InputError(located_message(path.source, "frame " + std::to_string(sample.frame),
+                                     "the camera is too far out or degenerate to render (position " +
+                                         format_double(sample.pose.position.x) + ", " + format_double(sample.pose.position.y) +
+                                         ", " + format_double(sample.pose.position.z) + ")"));
   return camera;
 }
 

@@ -10,6 +10,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include "camanim/base/errors.hpp"
 #include "camanim/render/adaptive_sampling.hpp"
 #include "camanim/render/bsdf.hpp"
 #include "camanim/render/integrators.hpp"
@@ -125,6 +126,9 @@ void store(FrameBuffer& buffer, int x, int y, const glm::vec4& rgba) {
 
 FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
                          int frame, FrameStats* stats) {
+  // Callers validate cameras with their file names; this keeps Embree's ray assertions unreachable.
+  if (!is_renderable(camera))
+    throw InputError("frame " + std::to_string(frame) + ": the camera is too far out or degenerate to render");
   const auto start = std::chrono::steady_clock::now();
   FrameBuffer buffer;
   buffer.width = camera.width;

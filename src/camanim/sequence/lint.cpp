@@ -69,7 +69,10 @@ struct DenseSample {
 std::vector<DenseSample> dense_samples(const Shot& shot, const LintLimits& limits) {
   const CameraTrack& track = shot.track();
   const std::size_t segments = track.position_segments().size();
-  const std::size_t count = segments * static_cast<std::size_t>(limits.samples_per_segment) + 1;
+  const std::size_t per_segment = std::clamp<std::size_t>(
+      static_cast<std::size_t>(limits.dense_sample_budget) / std::max<std::size_t>(segments, 1), 8,
+      static_cast<std::size_t>(std::max(limits.samples_per_segment, 8)));
+  const std::size_t count = segments * per_segment + 1;
   const double begin = track.begin_time();
   const double duration = shot.clock().duration();
   std::vector<DenseSample> samples;

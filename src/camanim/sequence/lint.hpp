@@ -17,6 +17,9 @@ struct LintLimits {
   double min_angular_spike_degrees = 45.0;  // per second; slower turns never count as spikes
   double overshoot_fraction = 0.10;       // of the keys' bounding-box diagonal
   int samples_per_segment = 256;
+  // Long paths get fewer samples per segment (never fewer than 8), so lint stays
+  // linear and cheap: about this many dense samples in all.
+  int dense_sample_budget = 65536;
 };
 
 struct LintFinding {

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "camanim/base/errors.hpp"
+#include "camanim/base/text.hpp"
+
 namespace camanim {
 
 int count_frames(double duration, double fps, bool open_end) {
@@ -17,6 +20,11 @@ Shot::Shot(const CameraPath& path, std::optional<double> fps_override)
       track_(std::make_unique<CameraTrack>(track_keys(path), path.track)),
       clock_(std::make_unique<ShotClock>(*track_, path.timing)) {
   if (!(fps_ > 0.0)) throw std::invalid_argument("fps must be positive");
+  // Checked before counting: a shot of 2.4e10 frames must be an error, not an int overflow.
+  if (!(fps_ <= kMaxFps) || !(clock_->duration() * fps_ <= static_cast<double>(kMaxShotFrames)))
+    throw InputError(located_message(path.source, "", "the shot lasts " + format_double(clock_->duration()) +
+                                                          " s, which at " + format_double(fps_) + " fps is more than the " +
+                                                          std::to_string(kMaxShotFrames) + " frames accepted"));
   frame_count_ = count_frames(clock_->duration(), fps_, track_->closed());
 }
 
