@@ -22,6 +22,7 @@ struct InfoJob {
   std::string scene_file;
   int scene_index = -1;
   bool lenient = false;
+  bool allow_outside_uris = false;
   bool json = false;
 };
 
@@ -121,6 +122,8 @@ void add_info_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::NonNegativeNumber);
   command->add_flag("--lenient", job->lenient,
                     "Missing or unreadable textures become warnings (the texture is dropped)");
+  command->add_flag("--allow-outside-uris", job->allow_outside_uris,
+                    "Let the scene's buffers and images lie outside its folder");
   command->add_flag("--json", job->json, "Print one JSON object instead of text");
   command->footer(
       "Cameras are listed camera-to-world: position, and orientation as a quaternion [x,y,z,w]; "
@@ -130,6 +133,7 @@ void add_info_command(CLI::App& app, CommandAction& action) {
       GltfLoadOptions options;
       options.scene_index = job->scene_index;
       options.lenient = job->lenient;
+      options.allow_outside_uris = job->allow_outside_uris;
       const Scene scene = load_gltf(job->scene_file, options);
       print_warnings(scene.warnings);
       if (job->json) {

@@ -101,6 +101,8 @@ void add_preview_command(CLI::App& app, CommandAction& action) {
   command->add_option("--threads", job.shot.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096))->capture_default_str();
   command->add_option("--scene", job.shot.scene_index, "glTF scene index (default: the file's default scene)");
   command->add_flag("--lenient", job.shot.lenient, "Render with missing textures (warn instead of failing)");
+  command->add_flag("--allow-outside-uris", job.shot.allow_outside_uris,
+                    "Let the scene's buffers and images lie outside its folder");
   command->add_flag("--overwrite", job.overwrite, "Replace existing files in OUT (otherwise they are an error)");
   command->footer(
       "Renders with the fast preview integrator. Parts of the path that scene geometry hides from a view are "

@@ -156,6 +156,8 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   command->add_option("--ao-distance", shot.settings.ao_distance, "Occlusion reach in scene units (default 10% of the scene)");
   command->add_option("--scene", shot.scene_index, "glTF scene index (default: the file's default scene)");
   command->add_flag("--lenient", shot.lenient, "Render with missing textures (warn instead of failing)");
+  command->add_flag("--allow-outside-uris", shot.allow_outside_uris,
+                    "Let the scene's buffers and images lie outside its folder");
   command->add_option("--overlay", o->overlay,
                       "path: draw the upcoming path, the next keys and a frame/time stamp into the frames (review copies)")
       ->check(CLI::IsMember({"path"}));

@@ -238,17 +238,17 @@ TEST_CASE("scene: a missing texture is an error, or a warning with --lenient", "
 TEST_CASE("scene: invalid input throws InputError naming the file, the item and the problem", "[unit]") {
   CHECK_THAT(load_error(data_file("index_out_of_range.gltf")),
              Contains("meshes[0].primitives[0].indices") && Contains("index 7") && Contains("3 vertices"));
-  CHECK_THAT(load_error(data_file("accessor_overrun.gltf")), Contains("accessors[0]") && Contains("bufferViews[0]"));
-  CHECK_THAT(load_error(data_file("bad_node_index.gltf")), Contains("scenes[0].nodes[0]") && Contains("node 3"));
+  CHECK_THAT(load_error(data_file("accessor_overrun.gltf")), Contains("/accessors/0") && Contains("/bufferViews/0"));
+  CHECK_THAT(load_error(data_file("bad_node_index.gltf")), Contains("/scenes/0/nodes/0") && Contains("index 3"));
   CHECK_THAT(load_error(data_file("nan_position.gltf")),
              Contains("meshes[0].primitives[0].attributes.POSITION") && Contains("not finite"));
   CHECK_THAT(load_error(data_file("lines_only.gltf")), Contains("scenes[0]") && Contains("no triangle"));
   GltfLoadOptions scene5;
   scene5.scene_index = 5;
   CHECK_THAT(load_error(data_file("hierarchy.gltf"), scene5), Contains("scenes[5]") && Contains("no such scene"));
-  CHECK_THAT(load_error(data_file("no-such-file.gltf")), Contains("not found"));
-  CHECK_THAT(load_error(data_file("")), Contains("not a regular file"));  // a directory
-  CHECK_THAT(load_error(data_file("rgba8.png")), Contains("invalid glTF"));
+  CHECK_THAT(load_error(data_file("no-such-file.gltf")), Contains("cannot open scene: No such file"));
+  CHECK_THAT(load_error(data_file("")), Contains("cannot read scene: a directory"));
+  CHECK_THAT(load_error(data_file("rgba8.png")), Contains("invalid JSON"));
 }
 
 // Expected values computed independently of tinygltf and camanim by

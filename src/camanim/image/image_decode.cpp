@@ -28,20 +28,35 @@ bool starts_with(std::span<const std::uint8_t> bytes, std::string_view magic,
   return std::memcmp(bytes.data() + at, magic.data(), magic.size()) == 0;
 }
 
+struct Signature {
+  std::string_view magic;
+  std::size_t at;
+  std::string_view mime_type;
+  std::string_view extension;
+};
+
+constexpr Signature kSignatures[] = {
+    {"\x89PNG", 0, "image/png", "png"},        {"\xFF\xD8\xFF", 0, "image/jpeg", "jpg"},
+    {"WEBP", 8, "image/webp", "webp"},         {"GIF8", 0, "image/gif", "gif"},
+    {"BM", 0, "image/bmp", "bmp"},             {"II*", 0, "image/tiff", "tif"},
+    {{"MM\0*", 4}, 0, "image/tiff", "tif"},    {"\x76\x2F\x31\x01", 0, "image/x-exr", "exr"},
+    {"#?", 0, "image/vnd.radiance", "hdr"},    {"DDS ", 0, "image/vnd-ms.dds", "dds"},
+    {"8BPS", 0, "image/vnd.adobe.photoshop", "psd"},
+};
+
+const Signature* signature_of(std::span<const std::uint8_t> bytes) {
+  for (const Signature& signature : kSignatures) {
+    if (signature.magic == "WEBP" && !starts_with(bytes, "RIFF")) continue;
+    if (starts_with(bytes, signature.magic, signature.at)) return &signature;
+  }
+  return nullptr;
+}
+
 // OIIO picks its reader from the file name's extension and only then tries
 // the others, so name the in-memory file after its signature.
 std::string_view extension_for(std::span<const std::uint8_t> bytes) {
-  if (starts_with(bytes, "\x89PNG")) return "png";
-  if (starts_with(bytes, "\xFF\xD8\xFF")) return "jpg";
-  if (starts_with(bytes, "RIFF") && starts_with(bytes, "WEBP", 8)) return "webp";
-  if (starts_with(bytes, "GIF8")) return "gif";
-  if (starts_with(bytes, "BM")) return "bmp";
-  if (starts_with(bytes, "II*") || starts_with(bytes, "MM\0*")) return "tif";
-  if (starts_with(bytes, "\x76\x2F\x31\x01")) return "exr";
-  if (starts_with(bytes, "#?")) return "hdr";
-  if (starts_with(bytes, "DDS ")) return "dds";
-  if (starts_with(bytes, "8BPS")) return "psd";
-  return "png";
+  const Signature* signature = signature_of(bytes);
+  return signature ? signature->extension : "png";
 }
 
 [[noreturn]] void fail(const std::string& name, const std::string& problem) {
@@ -111,6 +126,11 @@ TextureImage decode_with_oiio(std::span<const std::uint8_t> encoded, const std::
 }
 
 }  // namespace
+
+std::string_view image_mime_type_of(std::span<const std::uint8_t> bytes) {
+  const Signature* signature = signature_of(bytes);
+  return signature ? signature->mime_type : std::string_view();
+}
 
 TextureImage decode_texture(std::span<const std::uint8_t> encoded,
                             const std::string& name_for_messages) {

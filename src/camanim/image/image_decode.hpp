@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "camanim/image/texture_image.hpp"
 
@@ -14,6 +15,10 @@ namespace camanim {
 // Largest texture accepted, in texels (16384 x 16384); a hostile header that
 // declares more is rejected before any pixel memory is allocated.
 inline constexpr std::uint64_t kMaxTextureTexels = std::uint64_t{1} << 28;
+
+// The image format its first bytes announce: the MIME type ("image/png",
+// "image/jpeg", "image/webp", ...), or an empty view when none is recognised.
+std::string_view image_mime_type_of(std::span<const std::uint8_t> bytes);
 
 // Decodes one encoded image (the bytes of a PNG, JPEG, ... file) to RGBA8,
 // row 0 at the top. Grey becomes (g, g, g, 255), grey+alpha (g, g, g, a), RGB

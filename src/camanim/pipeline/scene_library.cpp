@@ -20,12 +20,14 @@ LoadedScene SceneLibrary::get(const ShotSpec& spec, std::ostream& log) {
   LoadedScene loaded;
   const auto load_start = Clock::now();
   const std::string scene_key =
-      spec.scene_file.string() + "|" + std::to_string(spec.scene_index) + "|" + (spec.lenient ? "lenient" : "strict");
+      spec.scene_file.string() + "|" + std::to_string(spec.scene_index) + "|" + (spec.lenient ? "lenient" : "strict") +
+      (spec.allow_outside_uris ? "|outside" : "");
   auto scene = scenes_.find(scene_key);
   if (scene == scenes_.end()) {
     GltfLoadOptions options;
     options.scene_index = spec.scene_index;
     options.lenient = spec.lenient;
+    options.allow_outside_uris = spec.allow_outside_uris;
     SceneEntry entry{std::make_unique<Scene>(load_gltf(spec.scene_file, options)), {}};
     for (const std::string& warning : entry.scene->warnings) log << "camanim: warning: " << warning << '\n';
     Hasher content;

@@ -16,6 +16,7 @@ struct ShotSpec {
   std::filesystem::path scene_file;
   int scene_index = -1;  // glTF scene; -1 = the file's default scene
   bool lenient = false;  // missing textures warn instead of failing
+  bool allow_outside_uris = false;  // scene resources may lie outside the scene's folder
   std::filesystem::path path_file;
   std::string frames;                // Blender-style list; empty = every frame
   std::optional<int> width, height;  // override the path's resolution

@@ -146,9 +146,11 @@ RegressCase read_case(const Json& object, const std::string& file, const std::st
 
 }  // namespace
 
-Manifest load_manifest(const fs::path& file) {
+Manifest load_manifest(const fs::path& file) { return parse_manifest_text(read_input_file(file, "manifest"), file); }
+
+Manifest parse_manifest_text(std::string_view text, const fs::path& file) {
   const std::string name = file.string();
-  const Json root = parse_json_text(read_input_file(file, "manifest"), name);
+  const Json root = parse_json_text(text, name);
   const JsonObject top(root, name, "", kTopFields, true);
   Manifest manifest;
   manifest.file = file;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "camanim/image/compare.hpp"
@@ -56,6 +57,9 @@ struct Manifest {
 // merged field by field). Throws InputError "file: cases[i].field: problem" for
 // malformed JSON, unknown fields (with a suggestion), bad values and duplicate names.
 Manifest load_manifest(const std::filesystem::path& file);
+
+// Same, from the manifest's text; `file` names it in messages and anchors relative paths.
+Manifest parse_manifest_text(std::string_view text, const std::filesystem::path& file);
 
 // "frame_0007": the name of a frame's reference and report files, without extension.
 std::string reference_frame_stem(int frame);

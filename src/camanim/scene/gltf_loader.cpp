@@ -3,14 +3,17 @@
 // camanim::Scene. This file reads the file and runs those steps in order.
 #include "camanim/scene/gltf_loader.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <exception>
-#include <fstream>
 #include <system_error>
 
 #include "camanim/base/errors.hpp"
+#include "camanim/base/files.hpp"
 #include "camanim/base/text.hpp"
 #include "camanim/scene/gltf_context.hpp"
+#include "camanim/scene/gltf_document.hpp"
 #include "camanim/scene/gltf_materials.hpp"
 #include "camanim/scene/gltf_meshes.hpp"
 #include "camanim/scene/gltf_nodes.hpp"
@@ -21,60 +24,63 @@ namespace {
 
 // Input files and external resources above this size are refused (the GLB
 // format itself cannot describe more than 4 GiB).
-constexpr std::uintmax_t kMaxFileBytes = (std::uintmax_t{1} << 32) - 1;
+constexpr std::uint64_t kMaxFileBytes = (std::uint64_t{1} << 32) - 1;
+
+// World-space geometry must lie within this many metres of the origin (as path positions do).
+constexpr double kMaxSceneExtent = 1e15;
 
 // --- Reading files for tinygltf ---------------------------------------------
 
-// Reads a regular file whole; false with a reason otherwise (never a device or
-// a directory, never more than kMaxFileBytes).
-bool read_regular_file(const std::string& path, std::vector<unsigned char>& out,
-                       std::string& reason) {
-  std::error_code ec;
-  const std::filesystem::path file(path);
-  if (!std::filesystem::exists(file, ec)) {
-    reason = "file not found";
+// Reads a regular file whole without blocking (never a FIFO, a device or a
+// directory, never more than kMaxFileBytes); false with a reason otherwise.
+bool read_regular_file(const std::string& path, std::vector<unsigned char>& out, std::string& reason) {
+  try {
+    const std::string contents = read_input_file(path, "file", kMaxFileBytes);
+    out.assign(contents.begin(), contents.end());
+    return true;
+  } catch (const InputError& e) {
+    reason = e.what();
     return false;
   }
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    reason = "not a regular file";
-    return false;
-  }
-  const std::uintmax_t size = std::filesystem::file_size(file, ec);
-  if (ec) {
-    reason = ec.message();
-    return false;
-  }
-  if (size > kMaxFileBytes) {
-    reason = "file is larger than 4 GiB";
-    return false;
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    reason = "cannot open file (permission denied?)";
-    return false;
-  }
-  out.resize(static_cast<std::size_t>(size));
-  in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(out.size()));
-  if (!in && !out.empty()) {
-    reason = "read error";
-    return false;
-  }
-  return true;
+}
+
+// Where resources may come from: the scene's folder, after resolving "..", and
+// symlinks, unless the options allow anything.
+struct ResourceRoot {
+  std::filesystem::path folder;  // canonical
+  bool allow_outside = false;
+};
+
+bool inside(const std::filesystem::path& folder, const std::filesystem::path& file) {
+  const auto [end, ignored] = std::mismatch(folder.begin(), folder.end(), file.begin(), file.end());
+  (void)ignored;
+  return end == folder.end();
 }
 
 // tinygltf looks resources up in the base directory and then in ".": only
 // absolute candidates (the base directory is made absolute) are allowed, so a
-// resource never resolves against the current directory.
+// resource never resolves against the current directory. A file outside the
+// root "exists", so that reading it gives the reason.
 bool fs_file_exists(const std::string& path, void*) {
   std::error_code ec;
   const std::filesystem::path file(path);
-  return file.is_absolute() && std::filesystem::is_regular_file(file, ec);
+  return file.is_absolute() && std::filesystem::exists(file, ec);
 }
+
+bool no_file_exists(const std::string&, void*) { return false; }  // in-memory loads resolve nothing outside
 
 std::string fs_expand_path(const std::string& path, void*) { return path; }  // no shell expansion
 
 bool fs_read_whole_file(std::vector<unsigned char>* out, std::string* err,
-                        const std::string& path, void*) {
+                        const std::string& path, void* user_data) {
+  const auto* root = static_cast<const ResourceRoot*>(user_data);
+  std::error_code ec;
+  const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ec);
+  if (root != nullptr && !root->allow_outside && (ec || !inside(root->folder, resolved))) {
+    // The message names the resource only: its contents are never quoted.
+    if (err) *err += "resolves outside the scene's folder (" + resolved.string() + "); use --allow-outside-uris";
+    return false;
+  }
   std::string reason;
   if (read_regular_file(path, *out, reason)) return true;
   if (err) *err += reason;
@@ -119,10 +125,29 @@ bool capture_encoded_image(tinygltf::Image* image, const int image_index, std::s
 
 // --- The loader's steps -------------------------------------------------------
 
+// Whether some instance has a triangle of non-zero, finite area in world space
+// (stops at the first, so it is cheap on every real scene).
+bool has_visible_triangle(const Scene& scene) {
+  for (const MeshInstance& instance : scene.instances) {
+    for (const MeshPrimitive& primitive : scene.meshes[std::size_t(instance.mesh)].primitives) {
+      const auto world = [&](std::uint32_t index) {
+        return glm::dvec3(instance.world_from_object * glm::dvec4(glm::dvec3(primitive.positions[index]), 1.0));
+      };
+      for (std::size_t t = 0; t + 2 < primitive.indices.size(); t += 3) {
+        const glm::dvec3 a = world(primitive.indices[t]);
+        const double area = glm::length(glm::cross(world(primitive.indices[t + 1]) - a, world(primitive.indices[t + 2]) - a));
+        if (area > 0.0 && std::isfinite(area)) return true;
+      }
+    }
+  }
+  return false;
+}
+
 Scene convert_model(const tinygltf::Model& model, const std::string& file, const GltfLoadOptions& options) {
   gltf::LoadContext context{model, file, options, Scene{}};
   context.scene.source = context.file;
   gltf::check_asset(context);
+  gltf::check_buffer_ranges(context);
   const int scene_index = gltf::choose_scene(context);
   gltf::convert_materials(context);
   gltf::MeshConverter meshes(context);
@@ -133,40 +158,54 @@ Scene convert_model(const tinygltf::Model& model, const std::string& file, const
     context.fail(gltf::indexed("scenes", std::size_t(scene_index)),
                  "no triangle mesh is reachable from this scene");
   }
+  if (!has_visible_triangle(context.scene)) {
+    context.fail(gltf::indexed("scenes", std::size_t(scene_index)),
+                 "every reachable triangle is degenerate (zero area): there is nothing to render");
+  }
   gltf::compute_bounds(context.scene);
+  // The renderer works in float: geometry this far out would become infinite.
+  const Bounds& bounds = context.scene.world_bounds;
+  double reach = 0.0;
+  for (int axis = 0; axis < 3; ++axis)
+    reach = std::max({reach, std::abs(bounds.lower[axis]), std::abs(bounds.upper[axis])});
+  if (!(reach <= kMaxSceneExtent)) {
+    context.fail(gltf::indexed("scenes", std::size_t(scene_index)),
+                 "geometry reaches " + format_double(reach) + " m from the origin, beyond the " +
+                     format_double(kMaxSceneExtent) + " accepted");
+  }
   return std::move(context.scene);
 }
 
-}  // namespace
-
-Scene load_gltf(const std::filesystem::path& file, const GltfLoadOptions& options) {
-  const std::string name = file.string();
-  std::vector<unsigned char> bytes;
-  std::string reason;
-  if (!read_regular_file(name, bytes, reason)) throw InputError(located_message(name, "", reason));
+// Parses `bytes` with tinygltf, resolving external resources in `base_dir`
+// (none at all when it is empty), and converts the model.
+Scene load_gltf_bytes(std::span<const unsigned char> bytes, const std::string& name, const std::string& base_dir,
+                      const GltfLoadOptions& options) {
   if (bytes.empty()) throw InputError(located_message(name, "", "file is empty"));
-
-  std::error_code ec;
-  std::filesystem::path base_dir = std::filesystem::absolute(file, ec).parent_path();
-  if (ec) base_dir = file.parent_path();
+  if (bytes.size() > kMaxFileBytes) throw InputError(located_message(name, "", "file is larger than 4 GiB"));
+  // Before tinygltf: the GLB container, the nesting depth (its JSON parser
+  // recurses) and the index and offset types it would silently drop.
+  std::vector<std::string> container_warnings;
+  gltf::check_gltf_json(gltf::gltf_json_text(bytes, name, container_warnings), name);
 
   tinygltf::Model model;
   tinygltf::TinyGLTF parser;
   ImageCapture capture{&model};
   parser.SetImageLoader(&capture_encoded_image, &capture);
-  parser.SetFsCallbacks(tinygltf::FsCallbacks{&fs_file_exists, &fs_expand_path, &fs_read_whole_file,
-                                              &fs_write_whole_file, nullptr});
+  std::error_code ec;
+  ResourceRoot root{base_dir.empty() ? std::filesystem::path() : std::filesystem::weakly_canonical(base_dir, ec),
+                    options.allow_outside_uris};
+  parser.SetFsCallbacks(tinygltf::FsCallbacks{base_dir.empty() ? &no_file_exists : &fs_file_exists, &fs_expand_path,
+                                              &fs_read_whole_file, &fs_write_whole_file, &root});
   std::string err, warn;
   bool ok = false;
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
   try {
     if (binary) {
-      if (bytes.size() < 20) throw InputError(located_message(name, "", "GLB file is truncated (no header)"));
       ok = parser.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
-                                       base_dir.string());
+                                       base_dir);
     } else {
       ok = parser.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                      static_cast<unsigned int>(bytes.size()), base_dir.string());
+                                      static_cast<unsigned int>(bytes.size()), base_dir);
     }
   } catch (const InputError&) {
     throw;
@@ -175,7 +214,6 @@ Scene load_gltf(const std::filesystem::path& file, const GltfLoadOptions& option
   } catch (const std::exception& e) {
     throw InputError(located_message(name, "", "cannot parse glTF: " + first_line(e.what())));
   }
-  bytes = {};  // tinygltf has copied what it needs
   // tinygltf reports some errors (e.g. a buffer without uri) yet succeeds;
   // any error text is fatal here.
   std::string problem = gltf::tidy_parser_message(first_line(err));
@@ -186,10 +224,27 @@ Scene load_gltf(const std::filesystem::path& file, const GltfLoadOptions& option
   }
 
   Scene scene = convert_model(model, name, options);
-  std::vector<std::string> parse_warnings;
+  std::vector<std::string> parse_warnings = container_warnings;
   gltf::append_parser_warnings(warn, name, parse_warnings);
   scene.warnings.insert(scene.warnings.begin(), parse_warnings.begin(), parse_warnings.end());
   return scene;
+}
+
+}  // namespace
+
+Scene load_gltf(const std::filesystem::path& file, const GltfLoadOptions& options) {
+  const std::string name = file.string();
+  const std::string contents = read_input_file(file, "scene", kMaxFileBytes);
+  std::error_code ec;
+  std::filesystem::path base_dir = std::filesystem::absolute(file, ec).parent_path();
+  if (ec) base_dir = std::filesystem::current_path(ec) / file.parent_path();
+  return load_gltf_bytes({reinterpret_cast<const unsigned char*>(contents.data()), contents.size()}, name,
+                         base_dir.string(), options);
+}
+
+Scene load_gltf_from_memory(std::span<const unsigned char> bytes, const std::string& name,
+                            const GltfLoadOptions& options) {
+  return load_gltf_bytes(bytes, name, "", options);
 }
 
 }  // namespace camanim

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
+#include <string>
 
 #include "camanim/scene/scene.hpp"
 
@@ -11,6 +13,9 @@ namespace camanim {
 struct GltfLoadOptions {
   int scene_index = -1;  // -1 = the file's default scene (or scene 0); else `--scene N`
   bool lenient = false;  // missing or undecodable textures: warn and drop the slot
+  // Resources (buffers, images) may resolve outside the scene file's folder,
+  // through "../" or a symlink; refused unless set (--allow-outside-uris).
+  bool allow_outside_uris = false;
 };
 
 // Loads `file` (.gltf or .glb, told apart by the GLB magic, not the extension).
@@ -32,5 +37,11 @@ struct GltfLoadOptions {
 // Non-fatal problems (tinygltf warnings, skipped primitives, bad cameras or
 // lights, dropped textures) go to Scene::warnings.
 Scene load_gltf(const std::filesystem::path& file, const GltfLoadOptions& options = {});
+
+// Loads a glTF or GLB held in memory, with the same checks; `name` starts every
+// message. Only data URIs and the GLB's BIN chunk can be resolved: external
+// files are not looked up. (For the fuzz targets and tools that embed scenes.)
+Scene load_gltf_from_memory(std::span<const unsigned char> bytes, const std::string& name,
+                            const GltfLoadOptions& options = {});
 
 }  // namespace camanim
