@@ -38,3 +38,6 @@ catch_discover_tests(camanim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The camanim program itself, run on fixtures (exit codes, stderr, outputs).
 add_subdirectory(cli)
+if(CAMANIM_RENDERING)
+  add_subdirectory(hostile)
+endif()

@@ -3,12 +3,17 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cstring>
+#include <mutex>
 #include <exception>
 #include <fstream>
 #include <string_view>
 #include <system_error>
 #include <vector>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -58,6 +63,38 @@ std::string_view extension_for(std::span<const std::uint8_t> bytes) {
   const Signature* signature = signature_of(bytes);
   return signature ? signature->extension : "png";
 }
+
+// libpng's default error handler writes "libpng error: ..." to stderr before
+// OIIO reports the same error, which would make every bad PNG two lines. While
+// a texture decodes (on the loading thread, before any progress is printed),
+// stderr points at /dev/null; camanim's own message follows as the one line.
+class QuietStderr {
+ public:
+  QuietStderr() : lock_(mutex()) {
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex instance;
+    return instance;
+  }
+  std::lock_guard<std::mutex> lock_;
+  int saved_ = -1;
+};
 
 [[noreturn]] void fail(const std::string& name, const std::string& problem) {
   throw InputError(located_message(name, "", problem));
@@ -135,6 +172,7 @@ std::string_view image_mime_type_of(std::span<const std::uint8_t> bytes) {
 TextureImage decode_texture(std::span<const std::uint8_t> encoded,
                             const std::string& name_for_messages) {
   try {
+    const QuietStderr quiet;
     return decode_with_oiio(encoded, name_for_messages);
   } catch (const InputError&) {
     throw;
