@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <fstream>
@@ -72,4 +73,16 @@ TEST_CASE("files: an unwritable folder is an output error naming the file", "[un
   const TempFolder folder("files_blocked");
   std::ofstream(folder / "file") << "x";
   CHECK_THROWS_AS(write_file_atomically(folder / "file" / "out.txt", "x"), OutputError);
+}
+
+TEST_CASE("files: an output folder that cannot be written is reported before any work", "[unit][hostile]") {
+  const TempFolder folder("files_writable");
+  CHECK_NOTHROW(require_writable_folder(folder / "new" / "deeper"));  // created later, below a writable folder
+  std::ofstream(folder / "file") << "x";
+  CHECK_THROWS_WITH(require_writable_folder(folder / "file" / "sub"), Contains("file: cannot create files here: not a directory"));
+  fs::create_directories(folder / "locked");
+  fs::permissions(folder / "locked", fs::perms::owner_read | fs::perms::owner_exec);
+  if (::geteuid() != 0)  // root writes anywhere
+    CHECK_THROWS_AS(require_writable_folder(folder / "locked"), OutputError);
+  CHECK(entries_in(folder / "locked") == 0);
 }

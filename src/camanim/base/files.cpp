@@ -101,6 +101,17 @@ void AtomicFiles::commit() {
   }
 }
 
+void require_writable_folder(const fs::path& folder) {
+  fs::path existing = folder.empty() ? fs::path(".") : folder;
+  std::error_code error;
+  while (!fs::exists(existing, error) && existing.has_parent_path() && existing.parent_path() != existing)
+    existing = existing.parent_path();
+  if (!fs::exists(existing, error)) existing = ".";
+  if (!fs::is_directory(existing, error)) output_failed(existing, "cannot create files here: not a directory");
+  if (::access(existing.c_str(), W_OK | X_OK) != 0)
+    output_failed(existing, std::string("cannot create files in the folder: ") + std::strerror(errno));
+}
+
 void create_parent_folders(const fs::path& file) {
   const fs::path folder = file.parent_path();
   if (folder.empty()) return;

@@ -51,6 +51,12 @@ class AtomicFiles {
   std::vector<Entry> entries_;
 };
 
+// Fails with OutputError "folder: problem" unless files can be created in
+// `folder` or, when it does not exist yet, in its nearest existing ancestor
+// (where create_parent_folders would start). Creates nothing: run it before
+// any work, so an unwritable output is reported before the first frame.
+void require_writable_folder(const std::filesystem::path& folder);
+
 // Creates `file`'s parent folders when missing. Throws OutputError naming the folder.
 void create_parent_folders(const std::filesystem::path& file);
 

@@ -27,6 +27,7 @@ void ImageSequenceSink::check(const ShotPlan& plan) const {
   const std::vector<int>& frames = plan.frames();
   if (frames.empty()) return;
   validate_output_settings(file_of(frames.front()), plan.spec().output);
+  require_writable_folder(file_of(frames.front()).parent_path());
   if (options_.overwrite || options_.skip_existing) return;
   for (const int frame : frames) {
     const fs::path file = file_of(frame);
