@@ -11,6 +11,23 @@ endif()
 option(CAMANIM_RENDERING "Build the glTF loader, Embree renderer and image I/O" ON)
 option(CAMANIM_TESTS "Build the Catch2 tests" ON)
 
+# Sanitizers apply to every target (library, program, tests, fuzzers), so they
+# are the one global flag: -DCAMANIM_SANITIZE=address,undefined (scripts/sanitize.sh).
+set(CAMANIM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+if(CAMANIM_SANITIZE)
+  add_compile_options(-fsanitize=${CAMANIM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${CAMANIM_SANITIZE})
+endif()
+# libFuzzer targets in fuzz/ (docs/reliability.md); clang only. Everything is
+# built with coverage instrumentation so the fuzzer sees into the library.
+option(CAMANIM_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(CAMANIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CAMANIM_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(CamanimDependencies)
 include(CamanimWarnings)
@@ -18,6 +35,9 @@ include(CamanimWarnings)
 add_subdirectory(src)
 add_subdirectory(tools)
 add_subdirectory(bench)
+if(CAMANIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(CAMANIM_TESTS)
   enable_testing()

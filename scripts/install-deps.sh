@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages camanim needs, only those that are missing.
-# Usage: scripts/install-deps.sh [--with-test-data]
+# Usage: scripts/install-deps.sh [--with-test-data] [--with-fuzz]
 set -euo pipefail
 
 packages=(g++ cmake ninja-build pkg-config
           libembree-dev libopenimageio-dev openimageio-tools libglm-dev libtinygltf-dev
           libtbb-dev nlohmann-json3-dev libcli11-dev catch2 fonts-dejavu-core)
-if [[ "${1:-}" == "--with-test-data" ]]; then
-  packages+=(assimp-testmodels python3 python3-jsonschema)
-fi
+for option in "$@"; do
+  case "$option" in
+    --with-test-data) packages+=(assimp-testmodels python3 python3-jsonschema) ;;
+    --with-fuzz) packages+=(clang libclang-rt-14-dev) ;;  # scripts/sanitize.sh, scripts/fuzz.sh
+  esac
+done
 
 missing=()
 for package in "${packages[@]}"; do

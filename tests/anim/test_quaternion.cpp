@@ -18,8 +18,6 @@ using camanim::testing::Random;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 Quat about_y(double radians) { return glm::angleAxis(radians, glm::dvec3(0, 1, 0)); }
 
 // Textbook slerp, independent of quat_lerp: (sin((1-u)w) a + sin(uw) b) / sin(w).
