@@ -1,17 +1,22 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages camanim needs, only those that are missing.
-# Usage: scripts/install-deps.sh [--with-test-data]
+# Usage: scripts/install-deps.sh [--with-test-data] [--with-fuzz]
 set -euo pipefail
 
 packages=(g++ cmake ninja-build pkg-config
           libembree-dev libopenimageio-dev openimageio-tools libglm-dev libtinygltf-dev
           libtbb-dev nlohmann-json3-dev libcli11-dev catch2 fonts-dejavu-core ffmpeg)
-if [[ "${1:-}" == "--with-test-data" ]]; then
-  # slurm-wlm and munge: the farm tests bring up a private one-node cluster (docs/farm.md).
-  packages+=(assimp-testmodels python3 python3-jsonschema slurm-wlm munge blender)
-  # npm for the Khronos glTF Validator (below); a node from elsewhere already brings its own npm.
-  if ! command -v npm >/dev/null; then packages+=(npm); fi
-fi
+for option in "$@"; do
+  case "$option" in
+    # slurm-wlm and munge: the farm tests bring up a private one-node cluster (docs/farm.md).
+    --with-test-data)
+      packages+=(assimp-testmodels python3 python3-jsonschema slurm-wlm munge blender)
+      # npm for the Khronos glTF Validator (below); a node from elsewhere already brings its own npm.
+      if ! command -v npm >/dev/null; then packages+=(npm); fi
+      ;;
+    --with-fuzz) packages+=(clang libclang-rt-14-dev) ;;  # scripts/sanitize.sh, scripts/fuzz.sh
+  esac
+done
 
 # The Khronos glTF Validator for the export tests, from the npm registry, pinned in
 # tools/validator/package.json; installed here, never while the tests run.

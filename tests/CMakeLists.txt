@@ -43,4 +43,5 @@ catch_discover_tests(camanim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_subdirectory(cli)
 if(CAMANIM_RENDERING)
   add_subdirectory(farm)  # workers sharing a frame list, and a real Slurm cluster
+  add_subdirectory(hostile)
 endif()

@@ -79,7 +79,7 @@ void add_sample_command(CLI::App& app, CommandAction& action) {
                 "dataset poses with intrinsics (nerfstudio, colmap, tum)");
   command->add_option("PATH", job->path_file, "Camera path file (JSON)")->required();
   command->add_option("--fps", job->fps, "Frames per second (default: the path's fps)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxFps));
   command->add_option("--format", job->format,
                       "jsonl, csv: one line per frame; nerfstudio: transforms.json (OPENCV model, zero distortion, "
                       "OpenGL camera-to-world); colmap: cameras.txt, images.txt, points3D.txt (PINHOLE, "

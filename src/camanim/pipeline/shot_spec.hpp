@@ -16,6 +16,7 @@ struct ShotSpec {
   std::filesystem::path scene_file;
   int scene_index = -1;  // glTF scene; -1 = the file's default scene
   bool lenient = false;  // missing textures warn instead of failing
+  bool allow_outside_uris = false;  // scene resources may lie outside the scene's folder
   std::filesystem::path path_file;
   // Instead of a path file: the scene's own camera (node or camera name, or a
   // camera index), imported as `camanim path import` does (interchange/camera_import.hpp).
