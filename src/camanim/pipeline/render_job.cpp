@@ -108,6 +108,7 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   ImageSequenceOptions output = job.output;
   if (job.claim) output.skip_existing = true;
   ImageSequenceSink images(output);
+  if (job.pixel && job.video) throw InputError(located_message("", "--video", "cannot be combined with --pixel"));
   if (job.pixel) {
     const auto [x, y] = *job.pixel;
     if (x < 0 || x >= plan.width() || y < 0 || y >= plan.height())
@@ -120,26 +121,35 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
     return report;
   }
   images.check(plan);
+  std::optional<VideoOptions> video = job.video;
+  if (video) {
+    if (!video->fps) video->fps = plan.shot().fps();
+    check_video_options(*video);
+    if (!plan.frames().empty()) check_video_frame_format(images.file_of(plan.frames().front()), job.output.pattern);
+  }
+  const std::vector<int> frames = plan.frames();
+  // Skipped frames are part of the video too: every frame of the list is on disk then.
+  const auto encode_frames = [&] {
+    if (!video) return;
+    const auto encode_start = Clock::now();
+    std::vector<std::filesystem::path> files;
+    for (const int frame : frames) files.push_back(images.file_of(frame));
+    const VideoReport encoded = encode_video(files, *video, job.output.pattern);
+    log << "camanim: " << describe(encoded, video->output) << '\n';
+    report.encode_seconds = seconds_since(encode_start);
+  };
 
   // Up-to-date frames are set aside before the scene loads: a finished shot costs no load.
-  const std::vector<int> frames = plan.frames();
   const std::vector<int> pending = images.pending(ShotFingerprints(plan, images.extra_settings()), frames);
   report.frames_skipped = static_cast<int>(frames.size() - pending.size());
   if (report.frames_skipped > 0)
     log << "camanim: keeping " << report.frames_skipped << " of " << frames.size()
         << " frames that are up to date (--skip-existing)\n";
   if (pending.empty()) {
+    encode_frames();
     report.total_seconds = seconds_since(start);
     return report;
   }
-  std::optional<VideoOptions> video = job.video;
-  if (video) {
-    if (job.pixel) throw InputError(located_message("", "--video", "cannot be combined with --pixel"));
-    if (!video->fps) video->fps = plan.shot().fps();
-    check_video_options(*video);
-    if (!plan.frames().empty()) check_video_frame_format(images.file_of(plan.frames().front()), job.output.pattern);
-  }
-
   SceneLibrary library;
   const ShotSession session(std::move(plan), library, log);
   report.load_seconds = session.scene().load_seconds;
@@ -160,15 +170,7 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   report.render_seconds = rendered.render_seconds;
   report.rays = rendered.rays;
   report.write_seconds = images.write_seconds();
-  if (video) {
-    // Skipped frames are part of the video too: every frame of the list is on disk now.
-    const auto encode_start = Clock::now();
-    std::vector<std::filesystem::path> files;
-    for (const int frame : frames) files.push_back(images.file_of(frame));
-    const VideoReport encoded = encode_video(files, *video, job.output.pattern);
-    log << "camanim: " << describe(encoded, video->output) << '\n';
-    report.encode_seconds = seconds_since(encode_start);
-  }
+  encode_frames();
   report.total_seconds = seconds_since(start);
   return report;
 }

@@ -2,6 +2,7 @@
 
 #include <bit>
 
+#include "camanim/base/files.hpp"
 #include "camanim/base/hash.hpp"
 #include "camanim/base/text.hpp"
 #include "camanim/denoise/denoise.hpp"
@@ -29,13 +30,18 @@ void add_camera(Hasher& hasher, const FrameCamera& camera) {
 }  // namespace
 
 std::string shot_content_hash(const ShotSpec& spec) {
+  // Checked first: hashing a FIFO or a device would block or never end.
+  require_regular_file(spec.scene_file, "scene");
   Hasher scene;
   scene.add_file(spec.scene_file);
   scene.add(std::to_string(spec.scene_index));
   Hasher content;
   content.add(scene.hex());
   const EnvironmentSettings& environment = spec.settings.lighting.environment;
-  if (environment.kind == EnvironmentKind::map) content.add_file(environment.map);
+  if (environment.kind == EnvironmentKind::map) {
+    require_regular_file(environment.map, "environment map");
+    content.add_file(environment.map);
+  }
   return content.hex();
 }
 
