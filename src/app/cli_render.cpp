@@ -151,6 +151,8 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       ->capture_default_str();
   command->add_option("--environment-rotation", shot.settings.lighting.environment.rotation_degrees, "Degrees about +Y");
   command->add_flag("!--no-default-sun", shot.settings.lighting.default_sun, "Do not add a sun to scenes without lights");
+  command->add_flag("!--no-light-tree", shot.settings.lighting.light_tree,
+                    "Path: pick emissive triangles by power alone, not by the light tree (for comparisons)");
   command->add_option("--clamp", shot.settings.clamp_indirect, "Largest indirect contribution per path, as in Cycles (0 = off)")
       ->capture_default_str();
   command->add_option("--ao-distance", shot.settings.ao_distance, "Occlusion reach in scene units (default 10% of the scene)");

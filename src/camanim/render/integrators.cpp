@@ -44,11 +44,11 @@ glm::vec3 punctual_light(const RenderScene& scene, const SurfacePoint& surface, 
   return sum;
 }
 
-// One punctual light chosen in proportion to its unshadowed contribution, so a
-// path pays for one shadow ray however many lights the scene has (unbiased).
+// One of the punctual lights the light tree leaves out, chosen in proportion to
+// its unshadowed contribution, so a path pays for one shadow ray (unbiased).
 glm::vec3 one_punctual_light(const RenderScene& scene, const SurfacePoint& surface, const ShadingBsdf& bsdf,
                              const Frame& frame, const glm::vec3& origin, float u, std::uint64_t& rays) {
-  const auto& lights = scene.lights().punctual();
+  const auto& lights = scene.lights().sampled_apart();
   constexpr std::size_t kMaxLights = 64;
   if (lights.size() > kMaxLights) {
     // Many lights: pick uniformly instead of weighing them all.
@@ -110,6 +110,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
   glm::vec3 direction = camera_ray.direction;
   float previous_bsdf_pdf = 0.0f;
   glm::vec3 previous_point = origin;
+  glm::vec3 previous_normal(0.0f);
   const LightSet& lights = scene.lights();
   const Environment& environment = scene.environment();
 
@@ -140,8 +141,8 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     if (max_component(surface.emission) > 0.0f) {
       float weight = 1.0f;
       if (bounce > 0) {
-        const float light_pdf = lights.emissive_pdf(hit.target, hit.triangle, previous_point, surface.position,
-                                                    surface.geometric_normal);
+        const float light_pdf = lights.emissive_pdf(hit.target, hit.triangle, previous_point, previous_normal,
+                                                    surface.position, surface.geometric_normal);
         weight = power_heuristic(previous_bsdf_pdf, light_pdf);
       }
       add(throughput * surface.emission * weight, bounce);
@@ -154,13 +155,15 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
 
     add(throughput * one_punctual_light(scene, surface, bsdf, frame, point, rng.get_1d(Slot::light_select), rays), bounce);
 
-    if (lights.has_emissive()) {
+    if (lights.has_sampled_lights()) {
       const float u_select = rng.get_1d(Slot::emitter_select);
-      const LightSample sample = lights.sample_emissive(surface.position, u_select, rng.get_2d(Slot::emitter_point));
-      if (sample.pdf > 0.0f && glm::dot(sample.direction, surface.geometric_normal) > 0.0f) {
+      const LightSample sample =
+          lights.sample_light(surface.position, surface.geometric_normal, u_select, rng.get_2d(Slot::emitter_point));
+      if ((sample.pdf > 0.0f || sample.delta) && glm::dot(sample.direction, surface.geometric_normal) > 0.0f) {
         const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sample.direction));
-        if (max_component(f.f_cos) > 0.0f && visible(scene, point, sample, rays))
-          add(throughput * f.f_cos * sample.contribution * power_heuristic(sample.pdf, f.pdf), bounce);
+        const float weight = sample.delta ? 1.0f : power_heuristic(sample.pdf, f.pdf);
+        if (max_component(f.f_cos * sample.contribution) > 0.0f && visible(scene, point, sample, rays))
+          add(throughput * f.f_cos * sample.contribution * weight, bounce);
       }
     }
 
@@ -183,6 +186,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     throughput *= scattered.weight;
     previous_bsdf_pdf = scattered.pdf;
     previous_point = surface.position;
+    previous_normal = surface.geometric_normal;
 
     if (bounce >= 2) {  // Russian roulette, keeping the estimate unbiased
       const float survive = std::min(0.95f, max_component(throughput));

@@ -9,6 +9,10 @@
 
 namespace camanim::render {
 
+namespace {
+constexpr bool kPunctualInTree = true;
+}  // namespace
+
 std::uint64_t LightSet::key(const HitTarget& target, std::uint32_t triangle) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(target.instance)) << 40) ^
          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(target.primitive)) << 32) ^ triangle;
@@ -70,6 +74,53 @@ LightSet::LightSet(const SceneGeometry& geometry, const LightingSettings& lighti
     sun.direction = glm::normalize(glm::dvec3(lighting.sun_direction));
     punctual_.push_back(sun);
   }
+  use_tree_ = lighting.light_tree;
+  if (use_tree_) {
+    build_tree();
+  } else {
+    apart_ = punctual_;
+  }
+}
+
+void LightSet::build_tree() {
+  std::vector<LightBounds> bounds;
+  bounds.reserve(emissive_.size() + punctual_.size());
+  for (const EmissiveTriangle& triangle : emissive_) {
+    LightBounds light;
+    light.lower = glm::min(triangle.p0, glm::min(triangle.p1, triangle.p2));
+    light.upper = glm::max(triangle.p0, glm::max(triangle.p1, triangle.p2));
+    light.axis = triangle.normal;
+    light.cos_theta_o = 1.0f;  // a diffuse emitter: cosine lobe about its normal
+    light.cos_theta_e = 0.0f;
+    light.intensity = luminance(triangle.emission) * triangle.area;
+    light.two_sided = triangle.double_sided;
+    bounds.push_back(light);
+  }
+  // Point and spot lights join the tree (kPunctualInTree): on the colonnade that measured
+  // better at equal time than keeping them apart for one_punctual_light(), which weighs
+  // each by its exact unshadowed contribution but costs a second shadow ray per bounce.
+  for (std::uint32_t i = 0; i < punctual_.size(); ++i) {
+    const PunctualLight& punctual = punctual_[i];
+    if (!kPunctualInTree || punctual.type == LightType::directional) {
+      apart_.push_back(punctual);
+      continue;
+    }
+    LightBounds light;
+    light.lower = light.upper = glm::vec3(punctual.position);
+    light.intensity = luminance(punctual.color) * punctual.intensity;
+    if (punctual.type == LightType::spot) {
+      // Full intensity inside the inner cone, fading to zero at the outer one.
+      light.axis = glm::normalize(glm::vec3(punctual.direction));
+      light.cos_theta_o = std::cos(punctual.inner_cone_angle);
+      light.cos_theta_e = std::cos(std::max(0.0f, punctual.outer_cone_angle - punctual.inner_cone_angle));
+    } else {
+      light.cos_theta_o = -1.0f;  // every direction
+      light.cos_theta_e = 0.0f;
+    }
+    tree_punctual_.push_back(i);
+    bounds.push_back(light);
+  }
+  tree_ = LightTree(bounds);
 }
 
 LightSample LightSet::sample_punctual(const PunctualLight& light, const glm::vec3& point) const {
@@ -107,13 +158,29 @@ LightSample LightSet::sample_punctual(const PunctualLight& light, const glm::vec
 }
 
 LightSample LightSet::sample_emissive(const glm::vec3& point, float u_select, glm::vec2 u_point) const {
-  LightSample sample;
-  if (emissive_.empty()) return sample;
+  if (emissive_.empty()) return {};
   const auto it = std::upper_bound(emissive_cdf_.begin() + 1, emissive_cdf_.end(), u_select);
   const std::size_t index = std::min(static_cast<std::size_t>(it - emissive_cdf_.begin()) - 1, emissive_.size() - 1);
   const float pmf = emissive_cdf_[index + 1] - emissive_cdf_[index];
-  if (!(pmf > 0.0f)) return sample;
-  const EmissiveTriangle& triangle = emissive_[index];
+  if (!(pmf > 0.0f)) return {};
+  return sample_on(emissive_[index], pmf, point, u_point);
+}
+
+LightSample LightSet::sample_light(const glm::vec3& point, const glm::vec3& normal, float u_select, glm::vec2 u_point) const {
+  if (!use_tree_) return sample_emissive(point, u_select, u_point);
+  const LightTree::Choice choice = tree_.sample(point, normal, u_select);
+  if (!(choice.pmf > 0.0f)) return {};
+  if (choice.light < emissive_.size()) return sample_on(emissive_[choice.light], choice.pmf, point, u_point);
+  const PunctualLight& light = punctual_[tree_punctual_[choice.light - emissive_.size()]];
+  LightSample sample = sample_punctual(light, point);
+  sample.contribution /= choice.pmf;
+  sample.delta = true;
+  return sample;
+}
+
+LightSample LightSet::sample_on(const EmissiveTriangle& triangle, float pmf, const glm::vec3& point,
+                                glm::vec2 u_point) const {
+  LightSample sample;
   const glm::vec2 b = sample_triangle(u_point);
   const glm::vec3 light_point = (1.0f - b.x - b.y) * triangle.p0 + b.x * triangle.p1 + b.y * triangle.p2;
   const glm::vec3 to_light = light_point - point;
@@ -147,11 +214,12 @@ glm::vec3 LightSet::emission_at(const EmissiveTriangle& triangle, glm::vec2 bary
 }
 
 float LightSet::emissive_pdf(const HitTarget& target, std::uint32_t triangle, const glm::vec3& point,
-                             const glm::vec3& light_point, const glm::vec3& light_normal) const {
+                             const glm::vec3& normal, const glm::vec3& light_point, const glm::vec3& light_normal) const {
   const auto it = emissive_index_.find(key(target, triangle));
   if (it == emissive_index_.end()) return 0.0f;
-  const std::size_t index = it->second;
-  const float pmf = emissive_cdf_[index + 1] - emissive_cdf_[index];
+  const std::uint32_t index = it->second;
+  const float pmf = use_tree_ ? tree_.pmf(point, normal, index) : emissive_cdf_[index + 1] - emissive_cdf_[index];
+  if (!(pmf > 0.0f)) return 0.0f;
   const glm::vec3 to_light = light_point - point;
   const float distance2 = glm::dot(to_light, to_light);
   const float abs_cos = std::abs(glm::dot(light_normal, to_light)) / std::sqrt(distance2);

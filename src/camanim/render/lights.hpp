@@ -1,5 +1,7 @@
 // The scene's lights in world space: KHR_lights_punctual (plus a default sun
-// when the scene has no light at all) and emissive triangles sampled by power.
+// when the scene has no light at all) and emissive triangles. The path
+// integrator picks one emissive triangle, point or spot light per vertex from
+// a light tree (light_tree.hpp); directional lights are sampled apart.
 #pragma once
 
 #include <cstdint>
@@ -8,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "camanim/render/light_tree.hpp"
 #include "camanim/render/render_settings.hpp"
 #include "camanim/render/scene_geometry.hpp"
 
@@ -20,6 +23,7 @@ struct LightSample {
   float distance = 0.0f;      // to the light (infinity for directional)
   glm::vec3 contribution{0.0f};  // delta: intensity * falloff; area: emitted radiance / pdf
   float pdf = 0.0f;              // solid-angle density (area lights), 0 for delta lights
+  bool delta = false;            // a punctual light: no multiple importance sampling
 };
 
 struct EmissiveTriangle {
@@ -39,14 +43,25 @@ class LightSet {
   const SceneGeometry& geometry() const { return *geometry_; }
   const std::vector<PunctualLight>& punctual() const { return punctual_; }
   bool has_emissive() const { return !emissive_.empty(); }
+  // Lights the path integrator samples apart from sample_light(): the
+  // directional ones with a light tree, every punctual light without one.
+  const std::vector<PunctualLight>& sampled_apart() const { return apart_; }
+  // Whether sample_light() has anything to choose from.
+  bool has_sampled_lights() const { return use_tree_ ? !tree_.empty() : has_emissive(); }
+  const LightTree& tree() const { return tree_; }
+
+  // One light for a receiver at `point` facing `normal`: from the light tree (an
+  // emissive triangle, point or spot light, by importance), or without one an
+  // emissive triangle by power. Contributions are divided by the choice's probability.
+  LightSample sample_light(const glm::vec3& point, const glm::vec3& normal, float u_select, glm::vec2 u_point) const;
 
   // Light from a punctual light at `point` (no visibility test).
   LightSample sample_punctual(const PunctualLight& light, const glm::vec3& point) const;
   // One emissive triangle chosen by power, a uniform point on it.
   LightSample sample_emissive(const glm::vec3& point, float u_select, glm::vec2 u_point) const;
-  // Density of sample_emissive() for the direction to a hit on triangle `triangle`
-  // of (instance, primitive); 0 when it is not an emitter.
-  float emissive_pdf(const HitTarget& target, std::uint32_t triangle, const glm::vec3& point,
+  // Solid-angle density of sample_light() at a receiver (point, normal) for the
+  // direction to a hit on triangle `triangle` of (instance, primitive); 0 when it is not an emitter.
+  float emissive_pdf(const HitTarget& target, std::uint32_t triangle, const glm::vec3& point, const glm::vec3& normal,
                      const glm::vec3& light_point, const glm::vec3& light_normal) const;
 
  private:
@@ -55,6 +70,13 @@ class LightSet {
   std::vector<EmissiveTriangle> emissive_;
   std::vector<float> emissive_cdf_;  // size + 1, normalised
   std::unordered_map<std::uint64_t, std::uint32_t> emissive_index_;  // (instance, primitive, triangle) -> index
+  bool use_tree_ = true;
+  LightTree tree_;                             // lights 0..E-1 emissive triangles, then tree_punctual_
+  std::vector<std::uint32_t> tree_punctual_;   // tree light E + k -> index into punctual_
+  std::vector<PunctualLight> apart_;
+
+  void build_tree();
+  LightSample sample_on(const EmissiveTriangle& triangle, float pmf, const glm::vec3& point, glm::vec2 u_point) const;
 
   static std::uint64_t key(const HitTarget& target, std::uint32_t triangle);
   glm::vec3 emission_at(const EmissiveTriangle& triangle, glm::vec2 barycentric) const;

@@ -63,6 +63,7 @@ std::string describe_lighting(const LightingSettings& lighting) {
       .add("default_sun", lighting.default_sun ? "on" : "off");
   if (lighting.default_sun)
     text.add("sun_direction", format_vec3(lighting.sun_direction)).add("sun_illuminance", format_double(lighting.sun_illuminance));
+  if (!lighting.light_tree) text.add("light_tree", "off");  // named only when off: the default's text predates it
   return text.str();
 }
 

@@ -69,6 +69,9 @@ struct LightingSettings {
   bool default_sun = true;
   glm::vec3 sun_direction{-0.4f, -0.8f, -0.45f};  // the way sunlight travels
   float sun_illuminance = 3.0f;
+  // The path integrator picks lights by a light tree (importance by power,
+  // distance and orientation) rather than emissive triangles by power alone.
+  bool light_tree = true;
 };
 
 // Adaptive sampling as in Cycles: each pixel takes samples in doubling rounds
