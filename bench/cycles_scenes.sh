@@ -61,6 +61,8 @@ scene_setup() {
     engine) model=/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
             camera="${position[*]} ${look_at[*]}" ;;
     truck) model="$work/CesiumMilkTruck.glb"  # glTF 1 in Debian: converted for this run only
+           # (the converted file refers to its texture by name: it goes alongside)
+           cp /usr/share/assimp/models/glTF/CesiumMilkTruck/*.png "$work/"
            [[ -f "$model" ]] || assimp export /usr/share/assimp/models/glTF/CesiumMilkTruck/CesiumMilkTruck.gltf \
                                    "$model" -fglb2 >/dev/null ;;
     clearcoat) model=/usr/share/assimp/models/glTF2/ClearCoat-glTF/ClearCoatTest.gltf ;;
