@@ -69,6 +69,11 @@ struct LightingSettings {
   bool default_sun = true;
   glm::vec3 sun_direction{-0.4f, -0.8f, -0.45f};  // the way sunlight travels
   float sun_illuminance = 3.0f;
+  // The path integrator picks lights by a light tree (importance by power,
+  // distance and orientation) rather than emissive triangles by power alone.
+  // Off by default: on the colonnade it measured at parity at equal time
+  // (docs/performance.md), so it is opt-in until it wins.
+  bool light_tree = false;
 };
 
 // Adaptive sampling as in Cycles: each pixel takes samples in doubling rounds
