@@ -89,7 +89,7 @@ void add_shot_options(CLI::App* command, ShotOptions& options) {
                       "Output pattern with #### or %04d for the frame number; the extension picks the format "
                       "(png, exr, jpg, tif)")
       ->required();
-  command->add_option("--frames", shot.frames, "Frames to render, e.g. 0-100,120,200-300:5 (default: all; frames count from 0)");
+  command->add_option("--frames", shot.frames, "Frames to render, e.g. 0-100,120,200-288:5 (default: all; frames count from 0)");
   command->add_option("--resolution", o->resolution, "WxH (default: the path's resolution)");
   command->add_option("--integrator", o->integrator, integrator_help())
       ->check(CLI::IsMember(name_list(kIntegrators)))
