@@ -115,6 +115,26 @@ FeatureFrame make_feature_frame(const FrameBuffer& buffer, const FrameCamera& ca
   return frame;
 }
 
+LuminanceMoments neighbourhood_luminance(const FeatureFrame& frame, const std::vector<glm::vec3>& values, int x, int y,
+                                         bool include_centre) {
+  float sum = 0.0f, squares = 0.0f;
+  int count = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int qx = x + dx, qy = y + dy;
+      if ((!include_centre && dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= frame.width || qy >= frame.height) continue;
+      const auto q = static_cast<std::size_t>(qy * frame.width + qx);
+      if (!frame.surface(q)) continue;
+      const float l = luminance(values[q]);
+      sum += l;
+      squares += l * l;
+      ++count;
+    }
+  if (count == 0) return {};
+  const float mean = sum / static_cast<float>(count);
+  return {mean, std::max(0.0f, squares / static_cast<float>(count) - mean * mean), count};
+}
+
 std::size_t clamp_fireflies(FeatureFrame& frame, float k) {
   if (!(k > 0.0f)) return 0;
   const std::vector<glm::vec3> original = frame.irradiance;
@@ -123,23 +143,9 @@ std::size_t clamp_fireflies(FeatureFrame& frame, float k) {
     for (int x = 0; x < frame.width; ++x) {
       const auto p = static_cast<std::size_t>(y * frame.width + x);
       if (!frame.surface(p)) continue;
-      float sum = 0.0f, squares = 0.0f;
-      int count = 0;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int qx = x + dx, qy = y + dy;
-          if ((dx == 0 && dy == 0) || qx < 0 || qy < 0 || qx >= frame.width || qy >= frame.height) continue;
-          const auto q = static_cast<std::size_t>(qy * frame.width + qx);
-          if (!frame.surface(q)) continue;
-          const float l = luminance(original[q]);
-          sum += l;
-          squares += l * l;
-          ++count;
-        }
-      if (count < 3) continue;
-      const float mean = sum / static_cast<float>(count);
-      const float deviation = std::sqrt(std::max(0.0f, squares / static_cast<float>(count) - mean * mean));
-      const float bound = mean + k * deviation;
+      const LuminanceMoments around = neighbourhood_luminance(frame, original, x, y, false);
+      if (around.count < 3) continue;
+      const float bound = around.mean + k * std::sqrt(around.variance);
       const float l = luminance(original[p]);
       if (!(l > bound) || !(bound > 0.0f)) continue;
       const float scale = bound / l;

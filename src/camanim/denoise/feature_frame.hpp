@@ -46,6 +46,17 @@ struct FeatureFrame {
 FeatureFrame make_feature_frame(const FrameBuffer& buffer, const FrameCamera& camera, bool transparent,
                                 const std::string& source);
 
+// Luminance mean and variance (E[l^2] - mean^2, at least 0) of `values` over
+// the surface pixels of (x, y)'s 3x3 neighbourhood, the centre itself only when
+// include_centre; count is how many pixels took part (mean and variance are 0 if none).
+struct LuminanceMoments {
+  float mean = 0.0f;
+  float variance = 0.0f;
+  int count = 0;
+};
+LuminanceMoments neighbourhood_luminance(const FeatureFrame& frame, const std::vector<glm::vec3>& values, int x, int y,
+                                         bool include_centre);
+
 // Fireflies: a surface pixel whose luminance is above mean + k * deviation of
 // its (up to) eight neighbours' luminance is scaled down to that bound, and its
 // variance with it. A single-pixel spike is far likelier a rare path than

@@ -79,21 +79,9 @@ void neighbourhood_statistics(const FeatureFrame& frame, std::vector<float>& mea
     for (int x = 0; x < frame.width; ++x) {
       const auto p = static_cast<std::size_t>(y * frame.width + x);
       if (!frame.surface(p)) continue;
-      float sum = 0.0f, squares = 0.0f;
-      int count = 0;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int qx = x + dx, qy = y + dy;
-          if (qx < 0 || qy < 0 || qx >= frame.width || qy >= frame.height) continue;
-          const auto q = static_cast<std::size_t>(qy * frame.width + qx);
-          if (!frame.surface(q)) continue;
-          const float l = luminance(frame.irradiance[q]);
-          sum += l;
-          squares += l * l;
-          ++count;
-        }
-      mean[p] = sum / static_cast<float>(count);
-      variance[p] = std::max(0.0f, squares / static_cast<float>(count) - mean[p] * mean[p]);
+      const LuminanceMoments around = neighbourhood_luminance(frame, frame.irradiance, x, y, true);
+      mean[p] = around.mean;
+      variance[p] = around.variance;
     }
 }
 

@@ -16,7 +16,6 @@ namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-float max_component(const glm::vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
 
 GltfBsdf bsdf_of(const SurfacePoint& surface) {
   return {surface.base_color, surface.metallic, surface.roughness};
@@ -76,11 +75,11 @@ std::optional<SurfacePoint> first_surface(const RenderScene& scene, const Camera
   return resolve_surface(scene.geometry(), hit, ray.direction);
 }
 
+}  // namespace
+
 float occlusion_reach(const RenderScene& scene, const RenderSettings& settings) {
   return settings.ao_distance > 0.0f ? settings.ao_distance : 0.1f * scene.diagonal();
 }
-
-}  // namespace
 
 glm::vec3 offset_origin(const glm::vec3& point, const glm::vec3& normal) {
   const float magnitude = std::max({1.0f, std::abs(point.x), std::abs(point.y), std::abs(point.z)});

@@ -34,4 +34,7 @@ RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& setti
 // Offsets a ray origin off a surface along its geometric normal, scaled to the coordinates' magnitude.
 glm::vec3 offset_origin(const glm::vec3& point, const glm::vec3& normal);
 
+// How far ambient-occlusion rays reach: --ao-distance, or 10% of the scene's diagonal.
+float occlusion_reach(const RenderScene& scene, const RenderSettings& settings);
+
 }  // namespace camanim::render

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "camanim/render/bsdf.hpp"
+#include "camanim/render/integrators.hpp"
 #include "camanim/render/renderer.hpp"
 #include "camanim/render/surface.hpp"
 
@@ -16,7 +17,6 @@ namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-float max_component(const glm::vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 struct CameraSample {
@@ -164,7 +164,7 @@ void shade_preview_block(const PixelKernel& kernel, int x0, int y0, std::array<S
   shaded.clear();
   std::vector<int>& group_of = scratch.group_of;  // per shaded sample: the shaded index of its group's first member
   group_of.clear();
-  const float reach = settings.ao_distance > 0.0f ? settings.ao_distance : 0.1f * scene.diagonal();
+  const float reach = occlusion_reach(scene, settings);
   for (int lane = 0; lane < kPacketSize; ++lane) {
     if (!in_frame(lane)) continue;
     SampleSums& pixel = sums[static_cast<std::size_t>(lane)];

@@ -2,6 +2,8 @@
 // from (seed, frame, pixel, sample), so pixels never depend on thread scheduling.
 #pragma once
 
+#include <algorithm>
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -198,6 +200,7 @@ inline glm::vec2 sample_triangle(glm::vec2 u) {
 }
 
 inline float luminance(const glm::vec3& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+inline float max_component(const glm::vec3& c) { return std::max(c.x, std::max(c.y, c.z)); }
 
 // Power heuristic (beta = 2) for multiple importance sampling.
 inline float power_heuristic(float pdf_a, float pdf_b) {
