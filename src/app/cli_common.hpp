@@ -4,7 +4,10 @@
 
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 namespace camanim::app {
 
@@ -25,5 +28,12 @@ std::vector<std::string> name_list(const auto& table) {
   for (const auto& info : table) list.emplace_back(info.name);
   return list;
 }
+
+// "WxH", "WXH" or "W,H" with positive integers. Throws InputError naming `option`.
+std::pair<int, int> parse_resolution(const std::string& text, const std::string& option = "--resolution");
+
+// One line for a command-line error: the command, the problem and, for an
+// unknown option, the closest known one ("did you mean ...").
+std::string usage_error_message(const CLI::App& app, const CLI::ParseError& error);
 
 }  // namespace camanim::app

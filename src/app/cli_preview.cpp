@@ -2,6 +2,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/cli_common.hpp"
 #include "app/commands.hpp"
 #include "camanim/base/errors.hpp"
 #include "camanim/pipeline/preview_job.hpp"
@@ -41,13 +42,7 @@ void apply_options(PreviewOptions& o) {
       job.views.push_back(*view);
     }
   }
-  if (!o.resolution.empty()) {
-    std::istringstream stream(o.resolution);
-    char x = 0;
-    std::string rest;
-    if (!(stream >> job.width >> x >> job.height) || x != 'x' || (stream >> rest))
-      throw InputError(located_message("", "--resolution", "expected WxH, got '" + o.resolution + "'"));
-  }
+  if (!o.resolution.empty()) std::tie(job.width, job.height) = parse_resolution(o.resolution);
   job.colour_by = *parse_colour_by(o.colour_by);
   if (o.from.empty() != o.look_at.empty())
     throw InputError(located_message("", o.from.empty() ? "--look-at" : "--from", "--from and --look-at go together"));

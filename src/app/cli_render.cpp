@@ -36,9 +36,10 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   CLI::App* command = app.add_subcommand("render", "Render a camera path through a glTF scene to an image sequence");
   add_shot_options(command, *o);
   command->add_option("--pixel", o->pixel, "X,Y: print this pixel's value for each frame instead of writing files");
-  command->add_flag("--skip-existing", job.output.skip_existing,
+  CLI::Option* const skip_existing = command->add_flag("--skip-existing", job.output.skip_existing,
                     "Keep frames whose stored fingerprint (scene, path, settings, frame) matches; re-render stale ones");
-  command->add_flag("--overwrite", job.output.overwrite, "Replace existing frames (otherwise existing files are an error)");
+  command->add_flag("--overwrite", job.output.overwrite, "Replace existing frames (otherwise existing files are an error)")
+      ->excludes(skip_existing);
   command->add_flag("--claim", job.claim,
                     "Share the frame list with other workers (docs/farm.md): --skip-existing, and each frame is "
                     "claimed beside its file before it renders; frames other workers claimed are left to them");

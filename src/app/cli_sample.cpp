@@ -35,17 +35,6 @@ std::vector<std::string> format_names() {
   return names;
 }
 
-std::pair<int, int> parse_resolution(const std::string& text) {
-  std::istringstream stream(text);
-  int width = 0, height = 0;
-  char x = 0;
-  std::string rest;
-  if (!(stream >> width >> x >> height) || x != 'x' || (stream >> rest) || width < 1 || height < 1 || width > 65536 ||
-      height > 65536)
-    throw InputError(located_message("", "--resolution", "expected WxH, got '" + text + "'"));
-  return {width, height};
-}
-
 void write_dataset(const SampleJob& job, const CameraPath& path, const Shot& shot, DatasetFormat format) {
   DatasetOptions options;
   options.width = path.width;

@@ -36,7 +36,7 @@ void apply_shot_options(ShotOptions& o) {
   if (shot.path_file.empty() == shot.scene_camera.empty())
     throw InputError(located_message("", "PATH", "give a path file or --camera, not both or neither"));
   if (!o.resolution.empty()) {
-    const auto [w, h] = parse_pair(o.resolution, 'x', "--resolution");
+    const auto [w, h] = parse_resolution(o.resolution);
     shot.width = w;
     shot.height = h;
   }
@@ -69,6 +69,7 @@ void apply_shot_options(ShotOptions& o) {
   if (!adaptive.enabled && (adaptive.min_spp > 0 || adaptive.time_limit > 0.0 || o.max_spp > 0))
     throw InputError(located_message("", adaptive.min_spp > 0 ? "--min-spp" : o.max_spp > 0 ? "--max-spp" : "--time-limit",
                                      "only applies with --adaptive"));
+  if (o.no_default_sun) shot.settings.lighting.default_sun = false;
   if (!o.pixel.empty()) o.job.pixel = parse_pair(o.pixel, ',', "--pixel");
   o.job.output.overlay_path = o.overlay == "path";
 }
@@ -89,7 +90,7 @@ void add_shot_options(CLI::App* command, ShotOptions& options) {
                       "Output pattern with #### or %04d for the frame number; the extension picks the format "
                       "(png, exr, jpg, tif)")
       ->required();
-  command->add_option("--frames", shot.frames, "Frames to render, e.g. 0-100,120,200-288:5 (default: all; frames count from 0)");
+  command->add_option("--frames", shot.frames, "Frames to render, e.g. 0-100,120,200-:5 (200- runs to the end; 1..3 works too; default: all; frames count from 0)");
   command->add_option("--resolution", o->resolution, "WxH (default: the path's resolution)");
   command->add_option("--integrator", o->integrator, integrator_help())
       ->check(CLI::IsMember(name_list(kIntegrators)))
@@ -133,7 +134,7 @@ void add_shot_options(CLI::App* command, ShotOptions& options) {
   command->add_option("--environment-intensity", shot.settings.lighting.environment.intensity, "Environment multiplier")
       ->capture_default_str();
   command->add_option("--environment-rotation", shot.settings.lighting.environment.rotation_degrees, "Degrees about +Y");
-  command->add_flag("!--no-default-sun", shot.settings.lighting.default_sun, "Do not add a sun to scenes without lights");
+  command->add_flag("--no-default-sun", o->no_default_sun, "Do not add a sun to scenes without lights");
   command->add_flag("--light-tree", shot.settings.lighting.light_tree,
                     "Path: pick lights with a light tree (power, distance, orientation) instead of emissive "
                     "triangles by power; experimental, see docs/rendering.md");

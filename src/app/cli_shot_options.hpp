@@ -27,6 +27,7 @@ struct ShotOptions {
   std::string pixel;
   std::string overlay;
   int max_spp = 0;
+  bool no_default_sun = false;
 };
 
 // Declares the shot options on `command` (in kShotOptionsGroup), filling `o`.

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <new>
 
+#include "app/cli_common.hpp"
 #include "app/commands.hpp"
 #include "camanim/base/errors.hpp"
 
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "camanim: " << e.what() << " (see --help)\n";
+    std::cerr << camanim::app::usage_error_message(app, e) << '\n';
     return code(ExitCode::bad_input);
   }
 

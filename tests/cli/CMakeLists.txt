@@ -27,7 +27,12 @@ endfunction()
 cli_test(help 0 STDOUT "sample" ARGS --help)
 cli_test(version 0 STDOUT "camanim [0-9]" ARGS --version)
 cli_test(no_command 2 STDERR "camanim: " ARGS)
-cli_test(unknown_option 2 STDERR "see --help" ARGS sample paths/orbit.json --bogus)
+cli_test(unknown_option 2 ONE_LINE STDERR "camanim: error: sample: unknown option '--bogus'; see camanim sample --help"
+         ARGS sample paths/orbit.json --bogus)
+cli_test(unknown_option_suggestion 2 ONE_LINE STDERR "unknown option '--fsp' \\(did you mean '--fps'\\?\\)"
+         ARGS sample paths/orbit.json --fsp 30)
+cli_test(sample_scene_as_path 2 ONE_LINE STDERR "colonnade.glb: is a glTF binary scene, not a path file"
+         ARGS sample scenes/colonnade.glb)
 cli_test(sample_help 0 STDOUT "--format" ARGS sample --help)
 cli_test(lint_help 0 STDOUT "Exit codes" ARGS lint --help)
 
@@ -84,6 +89,19 @@ if(CAMANIM_RENDERING)
            -o "${render_out}/frame_####.bmpx")
   cli_test(render_absurd_resolution 2 ONE_LINE STDERR "--resolution" ARGS render scenes/colonnade.glb paths/orbit.json
            -o "${render_out}/r_####.png" --resolution 100000x100000)
+  cli_test(render_resolution_comma 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb paths/flythrough.json
+           -o "${render_out}/comma_####.png" --frames 288- --resolution 32,18 --integrator eyelight --overwrite)
+  cli_test(render_bad_resolution 2 ONE_LINE STDERR "--resolution: expected WxH \\(or W,H\\)" ARGS render
+           scenes/colonnade.glb paths/orbit.json -o "${render_out}/r_####.png" --resolution 32x)
+  cli_test(render_range_past_end 2 ONE_LINE STDERR "write '200-' for frames 200 to the end" ARGS render
+           scenes/colonnade.glb paths/flythrough.json -o "${render_out}/e_####.png" --frames 200-300)
+  cli_test(render_swapped_inputs 2 ONE_LINE STDERR "flythrough.json: is a camanim path file, not a glTF scene" ARGS render
+           paths/flythrough.json paths/flythrough.json -o "${render_out}/s_####.png")
+  cli_test(render_skip_and_overwrite 2 ONE_LINE STDERR "excludes" ARGS render scenes/colonnade.glb
+           paths/flythrough.json -o "${render_out}/k_####.png" --skip-existing --overwrite)
+  cli_test(render_unknown_option 2 ONE_LINE STDERR "unknown option '--sp' \\(did you mean '--spp'\\?\\)" ARGS render
+           scenes/colonnade.glb paths/flythrough.json -o "${render_out}/u_####.png" --sp 3)
+  cli_test(render_help_flags 0 STDOUT "--no-default-sun  +Do not" ARGS render --help)
   cli_test(render_bad_integrator 2 STDERR "integrator" ARGS render scenes/colonnade.glb paths/orbit.json
            -o "${render_out}/i_####.png" --integrator magic)
   if(EXISTS ${assimp_models})
@@ -91,6 +109,8 @@ if(CAMANIM_RENDERING)
              ${assimp_models}/RecursiveNodes/RecursiveNodes.gltf paths/orbit.json -o "${render_out}/n_####.png")
     cli_test(render_missing_bin 2 ONE_LINE STDERR "MissingBin" ARGS render
              ${assimp_models}/MissingBin/BoxTextured.gltf paths/orbit.json -o "${render_out}/m_####.png")
+    cli_test(render_draco 2 ONE_LINE STDERR "extensionsRequired/0: Draco mesh compression \\(KHR_draco_mesh_compression\\) is not supported"
+             ARGS render ${assimp_models}/draco/2CylinderEngine.gltf paths/orbit.json -o "${render_out}/d_####.png")
   endif()
   set_tests_properties(cli.render_exr_aovs cli.render_pixel PROPERTIES DEPENDS cli.render_small)
 

@@ -42,6 +42,20 @@ TEST_CASE("frames: single frames, ranges and steps", "[unit][frames]") {
   CHECK(parse_frame_list("1-100,120,200-230:5", 240) == expected);
 }
 
+TEST_CASE("frames: open ranges and Blender's A..B", "[unit][frames]") {
+  CHECK(parse_frame_list("230-", 240) == iota(230, 239));
+  CHECK(parse_frame_list("230..", 240) == iota(230, 239));
+  CHECK(parse_frame_list("1..3", 240) == iota(1, 3));
+  CHECK(parse_frame_list(" 1 .. 3 ", 240) == iota(1, 3));
+  CHECK(parse_frame_list("200-:10", 240) == iota(200, 239, 10));
+  CHECK(parse_frame_list("0..10:5", 240) == std::vector<int>{0, 5, 10});
+  CHECK(parse_frame_list("239-", 240) == std::vector<int>{239});
+  CHECK_THROWS_WITH(parse_frame_list("240-", 240), "--frames: frame 240 is beyond the shot's last frame 239");
+  CHECK_THROWS_WITH(parse_frame_list("3..1", 240), "--frames: '3..1': range end before start");
+  CHECK_THROWS_WITH(parse_frame_list("..5", 240), Catch::Contains("'..5': missing range start"));
+  CHECK_THROWS_WITH(parse_frame_list("1...5", 240), Catch::Contains("bad range end '.5'"));
+}
+
 TEST_CASE("frames: spaces allowed, result sorted and unique", "[unit][frames]") {
   CHECK(parse_frame_list(" 10 , 2 - 4 : 2 ,3, 10 ", 20) == std::vector<int>{2, 3, 4, 10});
   CHECK(parse_frame_list("9,1-3,2", 20) == std::vector<int>{1, 2, 3, 9});
@@ -53,7 +67,8 @@ TEST_CASE("frames: malformed lists are InputErrors quoting the item", "[unit][fr
   CHECK_THROWS_WITH(parse_frame_list("300-200", 400), "--frames: '300-200': range end before start");
   CHECK_THROWS_WITH(parse_frame_list("500", 240), "--frames: frame 500 is beyond the shot's last frame 239");
   CHECK_THROWS_WITH(parse_frame_list("200-300:5", 240),
-                    "--frames: frame 300 is beyond the shot's last frame 239");
+                    "--frames: '200-300:5': frame 300 is beyond the shot's last frame 239 "
+                    "(write '200-' for frames 200 to the end)");
   CHECK_THROWS_WITH(parse_frame_list("1-10:0", 240), Contains("'1-10:0': bad step '0'"));
   CHECK_THROWS_WITH(parse_frame_list("1-10:-2", 240), Contains("bad step '-2'"));
   CHECK_THROWS_WITH(parse_frame_list("1-10:x", 240), Contains("bad step 'x'"));
@@ -64,7 +79,6 @@ TEST_CASE("frames: malformed lists are InputErrors quoting the item", "[unit][fr
   CHECK_THROWS_WITH(parse_frame_list("5--3", 240), Contains("negative range end"));
   CHECK_THROWS_WITH(parse_frame_list("abc", 240), "--frames: 'abc': bad frame 'abc'");
   CHECK_THROWS_WITH(parse_frame_list("1.5", 240), Contains("bad frame '1.5'"));
-  CHECK_THROWS_WITH(parse_frame_list("3-", 240), Contains("'3-': missing range end"));
   CHECK_THROWS_WITH(parse_frame_list("1,,2", 240), Contains("empty item"));
   CHECK_THROWS_WITH(parse_frame_list("1,", 240), Contains("empty item"));
   CHECK_THROWS_WITH(parse_frame_list("99999999999", 240), Contains("frame too large"));

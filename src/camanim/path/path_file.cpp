@@ -162,7 +162,12 @@ void check_shot(const CameraPath& path) {
 }  // namespace
 
 CameraPath parse_path_text(std::string_view json_text, const std::string& source) {
+  // A scene given where the path goes (SCENE and PATH swapped) deserves a plain answer.
+  if (json_text.starts_with("glTF"))
+    throw InputError(located_message(source, "", "is a glTF binary scene, not a path file (the scene comes first: SCENE PATH)"));
   const Json top = parse_json_text(json_text, source);
+  if (top.is_object() && top.contains("asset") && !top.contains("keyframes"))
+    throw InputError(located_message(source, "", "is a glTF scene, not a path file (the scene comes first: SCENE PATH)"));
 
   CameraPath path;
   path.source = source;

@@ -272,6 +272,15 @@ std::string_view gltf_json_text(std::span<const unsigned char> bytes, const std:
 void check_gltf_json(std::string_view json_text, const std::string& file) {
   const Json root = parse_json_text(json_text, file, kMaxGltfJsonDepth);
   if (!root.is_object()) throw InputError(located_message(file, "", "invalid glTF: the top level is not an object"));
+  // Plain answers for the two mistakes that otherwise surface as a missing part.
+  if (root.contains("keyframes") && !root.contains("asset"))
+    throw InputError(located_message(file, "", "is a camanim path file, not a glTF scene (the scene comes first: SCENE PATH)"));
+  if (const auto required = root.find("extensionsRequired"); required != root.end() && required->is_array())
+    for (std::size_t i = 0; i < required->size(); ++i)
+      if ((*required)[i] == "KHR_draco_mesh_compression")
+        throw InputError(located_message(file, "/extensionsRequired/" + std::to_string(i),
+                                         "Draco mesh compression (KHR_draco_mesh_compression) is not supported; "
+                                         "re-export the scene without Draco compression"));
   StructureCheck(root, file).run();
 }
 

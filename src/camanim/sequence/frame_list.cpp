@@ -66,24 +66,43 @@ struct FrameListParser {
         fail(item, "bad step '" + std::string(step_text) + "' (a positive integer)");
       step = value;
     }
+    // A range is "A-B" or Blender's "A..B"; "A-" and "A.." run to the last frame.
     // A '-' after the first non-space character separates a range; a leading
     // one is a minus sign, reported by number().
     const std::string_view trimmed = trim(range);
-    const std::size_t dash = trimmed.find('-', 1);
-    if (dash == std::string_view::npos) {
+    std::size_t separator = trimmed.find("..");
+    std::size_t separator_length = 2;
+    if (separator == std::string_view::npos) {
+      separator = trimmed.find('-', 1);
+      separator_length = 1;
+    }
+    if (separator == std::string_view::npos) {
       if (step) fail(item, "a step needs a range (A-B:S)");
       const int frame = number(item, trimmed, "frame");
       check_in_shot(frame);
       frames.push_back(frame);
       return;
     }
-    const int first = number(item, trimmed.substr(0, dash), "range start");
-    const int last = number(item, trimmed.substr(dash + 1), "range end");
-    if (last < first) fail(item, "range end before start");
-    check_in_shot(last);
+    const int first = number(item, trimmed.substr(0, separator), "range start");
+    const std::string_view end_text = trim(trimmed.substr(separator + separator_length));
+    const bool open_ended = end_text.empty();
+    const int last = open_ended ? frame_count - 1 : number(item, end_text, "range end");
+    if (open_ended) {
+      check_in_shot(first);
+    } else {
+      if (last < first) fail(item, "range end before start");
+      check_in_range_end(item, first, last);
+    }
     const int stride = step.value_or(1);
     // Widened so that first + stride cannot overflow near INT_MAX.
     for (long long frame = first; frame <= last; frame += stride) frames.push_back(static_cast<int>(frame));
+  }
+
+  // A range's end past the shot is usually "to the end": say how to write that.
+  void check_in_range_end(std::string_view item, int first, int last) const {
+    if (last < frame_count || first >= frame_count) return check_in_shot(last);
+    fail(item, "frame " + std::to_string(last) + " is beyond the shot's last frame " + std::to_string(frame_count - 1) +
+                   " (write '" + std::to_string(first) + "-' for frames " + std::to_string(first) + " to the end)");
   }
 };
 

@@ -10,8 +10,8 @@ namespace camanim {
 
 // Parses a frame list such as "1-100,120,200-300:5" for a shot of `frame_count`
 // frames numbered 0 .. frame_count-1. Items are separated by commas; an item is a
-// frame "N" or an inclusive range "A-B", optionally with a step "A-B:S" (A, A+S,
-// ... up to B). Spaces around numbers and separators are ignored. Empty text
+// frame "N" or an inclusive range "A-B" (or Blender's "A..B"), optionally with a
+// step "A-B:S" (A, A+S, ... up to B). "A-" and "A.." run to the last frame. Spaces around numbers and separators are ignored. Empty text
 // (or only spaces) and "all" mean every frame. Returns the frames sorted
 // ascending without duplicates.
 // Throws InputError ("<source>: ...", source naming where the list came from)
