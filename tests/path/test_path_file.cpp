@@ -115,9 +115,32 @@ TEST_CASE("path file: invalid JSON names the line and column", "[unit][path][err
 }
 
 TEST_CASE("path file: too few keyframes", "[unit][path][errors]") {
-  require_error(R"({"keyframes": [{"time": 0, "position": [0,0,0], "rotation": [0,0,0,1]}]})", "keyframes",
-                "at least 2 keyframes, got 1");
+  require_error(R"({"ends": "loop", "period": 2, "keyframes": [{"time": 0, "position": [0,0,0], "rotation": [0,0,0,1]}]})",
+                "keyframes", "at least 2 keyframes, got 1");
+  require_error(R"({"keyframes": []})", "keyframes", "at least 2 keyframes, got 0");
   require_error(path_text(R"("ends": "phantom",)"), "keyframes", "at least 4 keyframes, got 2");
+}
+
+TEST_CASE("path file: one key is a still of one frame", "[unit][path]") {
+  for (const double time : {0.0, 3.5, 1e12}) {
+    const CameraPath path = parse_path_text(R"({"fps": 1000, "keyframes": [{"time": )" + std::to_string(time) +
+                                                R"(, "position": [1,2,3], "look_at": [0,2,0], "vfov": 30}]})",
+                                            "still.json");
+    const std::vector<CameraKey> keys = track_keys(path);
+    REQUIRE(keys.size() == 2);
+    CHECK(keys[1].time > keys[0].time);
+    CHECK(keys[1].position == keys[0].position);
+    CHECK(keys[1].rotation == keys[0].rotation);
+  }
+}
+
+TEST_CASE("path file: looking straight down without up", "[unit][path]") {
+  const CameraPath path = parse_path_text(R"({"keyframes": [{"time": 0, "position": [0,5,0], "look_at": [0,0,0]},
+                   {"time": 1, "position": [0,0,1], "look_at": [0,9,1]}]})", "top.json");
+  CHECK(glm::length(camera_forward(path.keyframes[0].key.rotation) - glm::dvec3(0, -1, 0)) < 1e-12);
+  CHECK(glm::length(camera_up(path.keyframes[0].key.rotation) - glm::dvec3(0, 0, -1)) < 1e-12);
+  CHECK(glm::length(camera_forward(path.keyframes[1].key.rotation) - glm::dvec3(0, 1, 0)) < 1e-12);
+  CHECK(glm::length(camera_up(path.keyframes[1].key.rotation) - glm::dvec3(0, 0, 1)) < 1e-12);
 }
 
 TEST_CASE("path file: times must increase strictly", "[unit][path][errors]") {
@@ -147,7 +170,7 @@ TEST_CASE("path file: look_at equal to position", "[unit][path][errors]") {
 }
 
 TEST_CASE("path file: up parallel to the view direction", "[unit][path][errors]") {
-  require_error(R"({"keyframes": [{"time": 0, "position": [0,5,0], "look_at": [0,0,0]},
+  require_error(R"({"keyframes": [{"time": 0, "position": [0,5,0], "look_at": [0,0,0], "up": [0,1,0]},
                    {"time": 1, "position": [0,0,1], "rotation": [0,0,0,1]}]})",
                 "keyframes[0].up", "parallel");
   require_error(path_text("", R"(, "up": [0, 0, 0])"), "keyframes[1].up", "zero vector");

@@ -56,3 +56,16 @@ TEST_CASE("shot limits: lint on 10,000 keys keeps a bounded number of samples", 
   const CameraPath constant = parse_path_text(helix_path(2000, R"("timing": "constant-speed",)"), "long.json");
   CHECK(lint_path(constant).empty());
 }
+
+TEST_CASE("shot: a one-key path is a still of exactly one frame at the key's pose", "[unit][frames]") {
+  const CameraPath path = parse_path_text(helix_path(1), "still.json");
+  for (const double fps : {1.0, 24.0, 1000.0}) {
+    const Shot shot(path, fps);
+    REQUIRE(shot.frame_count() == 1);
+    const PathSample sample = shot.sample(0);
+    CHECK(sample.pose.position == path.keyframes[0].key.position);
+    CHECK(std::abs(glm::dot(sample.pose.rotation, path.keyframes[0].key.rotation)) == Approx(1.0).margin(1e-15));
+    CHECK(sample.speed == 0.0);
+  }
+  CHECK(lint_path(path).empty());
+}

@@ -116,9 +116,14 @@ PathKeyframe parse_keyframe(const Json& value, std::size_t index, const CameraPa
       reader.fail("look_at", "is only " + format_double(distance) +
                                  " m from the position, too close to give a view direction");
     if (!(glm::length(keyframe.up) > 0.0)) reader.fail("up", "must not be the zero vector");
-    const double angle = up_view_angle_degrees(keyframe.key.position, target, keyframe.up);
-    if (angle < kParallelUpDegrees || angle > 180.0 - kParallelUpDegrees)
-      reader.fail("up", "is parallel to the view direction, so the roll is undefined");
+    const auto parallel = [&] {
+      const double angle = up_view_angle_degrees(keyframe.key.position, target, keyframe.up);
+      return angle < kParallelUpDegrees || angle > 180.0 - kParallelUpDegrees;
+    };
+    // Looking straight down or up without an `up`: the image's top points along
+    // -Z (down) or +Z (up), the way a top view is usually shown.
+    if (!reader.has("up") && parallel()) keyframe.up = {0.0, 0.0, target.y < keyframe.key.position.y ? -1.0 : 1.0};
+    if (parallel()) reader.fail("up", "is parallel to the view direction, so the roll is undefined");
     keyframe.look_at = target;
     keyframe.key.rotation = look_at_rotation(keyframe.key.position, target, keyframe.up, keyframe.roll_degrees);
   }
@@ -154,7 +159,7 @@ void check_shot(const CameraPath& path) {
                                      "the shot lasts " + format_double(duration) + " s, which at " +
                                          format_double(path.fps) + " fps is more than the " +
                                          std::to_string(kMaxShotFrames) + " frames accepted"));
-  if (path.timing.mode == TimingMode::constant_speed && !(ArcLengthTable(track.position_segments()).total_length() > 0.0))
+  if (path.timing.mode == TimingMode::constant_speed && path.keyframes.size() > 1 && !(ArcLengthTable(track.position_segments()).total_length() > 0.0))
     throw InputError(located_message(path.source, "timing",
                                      "constant-speed needs a path of non-zero length (all positions are equal)"));
 }
@@ -208,8 +213,11 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
   if (!keys.is_array()) reader.fail("keyframes", std::string("expected an array, got ") + json_type_name(keys));
   for (std::size_t i = 0; i < keys.size(); ++i)
     path.keyframes.push_back(parse_keyframe(keys[i], i, path, path.warnings));
+  // One key is a still (one frame) with the default ends; the others shape a curve.
+  const bool still = path.keyframes.size() == 1 && (path.track.ends == EndCondition::clamp ||
+                                                     path.track.ends == EndCondition::reflect);
   const int needed = min_key_count(path.track.ends);
-  if (static_cast<int>(path.keyframes.size()) < needed)
+  if (!still && static_cast<int>(path.keyframes.size()) < needed)
     reader.fail("keyframes", "ends '" + std::string(to_string(path.track.ends)) + "' needs at least " +
                                  std::to_string(needed) + " keyframes, got " + std::to_string(path.keyframes.size()));
   check_times(path);
@@ -237,6 +245,13 @@ std::vector<CameraKey> track_keys(const CameraPath& path) {
   std::vector<CameraKey> keys;
   keys.reserve(path.keyframes.size());
   for (const PathKeyframe& keyframe : path.keyframes) keys.push_back(keyframe.key);
+  if (keys.size() == 1) {
+    // A still: the track needs two keys, so the key is held for a moment far
+    // shorter than a frame (Shot gives a one-key path exactly one frame).
+    CameraKey held = keys.front();
+    held.time += std::max(kStillHoldSeconds, std::abs(held.time) * 1e-15);
+    keys.push_back(held);
+  }
   return keys;
 }
 

@@ -58,7 +58,10 @@ CameraPath load_path_file(const std::filesystem::path& file);
 // Same, from text; `source` names the input in messages.
 CameraPath parse_path_text(std::string_view json_text, const std::string& source);
 
-// The keys in track order, ready for CameraTrack.
+// How long a one-key path (a still) holds its key in its track: far below a frame.
+inline constexpr double kStillHoldSeconds = 1e-6;
+
+// The keys in track order, ready for CameraTrack; a still's key comes twice.
 std::vector<CameraKey> track_keys(const CameraPath& path);
 
 }  // namespace camanim

@@ -25,7 +25,7 @@ Shot::Shot(const CameraPath& path, std::optional<double> fps_override)
     throw InputError(located_message(path.source, "", "the shot lasts " + format_double(clock_->duration()) +
                                                           " s, which at " + format_double(fps_) + " fps is more than the " +
                                                           std::to_string(kMaxShotFrames) + " frames accepted"));
-  frame_count_ = count_frames(clock_->duration(), fps_, track_->closed());
+  frame_count_ = path.keyframes.size() == 1 ? 1 : count_frames(clock_->duration(), fps_, track_->closed());
 }
 
 double Shot::frame_time(int frame) const { return track_->begin_time() + frame / fps_; }
