@@ -323,3 +323,26 @@ TEST_CASE("path limits: deeply nested and special files are refused without pars
   std::filesystem::create_symlink("/dev/zero", folder.path / "zero.json");
   CHECK_THROWS_WITH(load_path_file(folder.path / "zero.json"), Contains("zero.json: cannot read path file: a device"));
 }
+
+TEST_CASE("path file: a rotation written [w, x, y, z] is warned about", "[unit][path]") {
+  // Keys 0 and 2 are 10 degrees about Y ([x,y,z,w] = [0, 0.0872, 0, 0.9962]); key 1 is the
+  // same rotation written w-first, which reads as a turn of about 170 degrees.
+  const CameraPath mixed = parse_path_text(R"({"keyframes": [
+      {"time": 0, "position": [0,0,0], "rotation": [0, 0.0871557, 0, 0.9961947]},
+      {"time": 1, "position": [1,0,0], "rotation": [0.9961947, 0, 0.0871557, 0]},
+      {"time": 2, "position": [2,0,0], "rotation": [0, 0.0871557, 0, 0.9961947]}]})", "wxyz.json");
+  REQUIRE(mixed.warnings.size() == 1);
+  CHECK_THAT(mixed.warnings[0], Contains("wxyz.json: keyframes[1].rotation: looks written [w, x, y, z]"));
+
+  const CameraPath lone = parse_path_text(R"({"keyframes": [{"time": 0, "position": [0,0,0], "rotation": [1, 0, 0, 0]}]})",
+                                          "still.json");
+  REQUIRE(lone.warnings.size() == 1);
+  CHECK_THAT(lone.warnings[0], Contains("turns the camera 180 degrees"));
+
+  // A real half turn between look-at neighbours that agree with it is not flagged.
+  const CameraPath turn = parse_path_text(R"({"keyframes": [
+      {"time": 0, "position": [0,0,0], "rotation": [0, 0, 0, 1]},
+      {"time": 1, "position": [1,0,0], "rotation": [0, 0.7071068, 0, 0.7071068]},
+      {"time": 2, "position": [2,0,0], "rotation": [0, 1, 0, 0]}]})", "turn.json");
+  CHECK(turn.warnings.empty());
+}

@@ -135,6 +135,36 @@ PathKeyframe parse_keyframe(const Json& value, std::size_t index, const CameraPa
   return keyframe;
 }
 
+// [x, y, z, w] read from a quaternion written w-first.
+Quat from_w_first(const Quat& q) { return quat_from_xyzw(q.y, q.z, q.w, q.x); }
+
+// A rotation written [w, x, y, z] (the order of many math libraries) reads as a
+// wild turn: warn when the reordered key is much closer to its neighbours, or,
+// alone, when it is the half turn [1, 0, 0, 0] that the identity becomes.
+void warn_w_first_rotations(CameraPath& path) {
+  const std::size_t n = path.keyframes.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const PathKeyframe& keyframe = path.keyframes[i];
+    if (keyframe.look_at) continue;
+    const Quat q = keyframe.key.rotation;
+    const Quat reordered = from_w_first(q);
+    double as_written = 0.0, as_w_first = 0.0;
+    for (const std::size_t j : {i - 1, i + 1}) {
+      if (j >= n) continue;  // i - 1 wraps for i == 0
+      as_written += angle_between(q, path.keyframes[j].key.rotation);
+      as_w_first += angle_between(reordered, path.keyframes[j].key.rotation);
+    }
+    const bool lone_half_turn = n == 1 && std::abs(q.x) > 1.0 - 1e-9;
+    const bool closer_reordered = as_written > glm::radians(90.0) && as_w_first < 0.25 * as_written;
+    if (!lone_half_turn && !closer_reordered) continue;
+    path.warnings.push_back(located_message(
+        path.source, "keyframes[" + std::to_string(i) + "].rotation",
+        "looks written [w, x, y, z]; camanim reads [x, y, z, w] as glTF does (the identity is [0, 0, 0, 1]), so "
+        "this key turns the camera " + format_double(std::round(glm::degrees(angle_between(q, quat_from_xyzw(0, 0, 0, 1))))) +
+            " degrees"));
+  }
+}
+
 void check_times(const CameraPath& path) {
   for (std::size_t i = 1; i < path.keyframes.size(); ++i) {
     const double previous = path.keyframes[i - 1].key.time;
@@ -221,6 +251,7 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
     reader.fail("keyframes", "ends '" + std::string(to_string(path.track.ends)) + "' needs at least " +
                                  std::to_string(needed) + " keyframes, got " + std::to_string(path.keyframes.size()));
   check_times(path);
+  warn_w_first_rotations(path);
 
   const bool loop = path.track.ends == EndCondition::loop;
   if (loop) {
