@@ -28,7 +28,8 @@ rejected = {
     "rotation and look_at": {"keyframes": [dict(key, rotation=[0, 0, 0, 1]), dict(key, time=1)]},
     "loop without period": {"ends": "loop", "keyframes": [key, dict(key, time=1)]},
     "vfov 180": {"keyframes": [dict(key, vfov=180), dict(key, time=1)]},
-    "one keyframe": {"keyframes": [key]},
+    "no keyframes": {"keyframes": []},
+    "unknown track": {"track": "smooth", "keyframes": [key, dict(key, time=1)]},
     "up with rotation": {"keyframes": [{"time": 0, "position": [0, 0, 0], "rotation": [0, 0, 0, 1], "up": [0, 1, 0]},
                                        dict(key, time=1)]},
 }

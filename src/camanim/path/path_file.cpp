@@ -208,7 +208,7 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
   path.source = source;
   const JsonObject reader(top, source, "",
                           {"$schema", "description", "fps", "resolution", "ends", "timing", "vfov", "period",
-                             "rotation_tangents", "aperture_radius", "focus_distance", "keyframes"});
+                             "rotation_tangents", "aperture_radius", "focus_distance", "track", "keyframes"});
   path.fps = reader.number_or("fps", path.fps);
   if (!(path.fps > 0.0 && path.fps <= kMaxFps))
     reader.fail("fps", "must be in (0, " + format_double(kMaxFps) + "], got " + format_double(path.fps));
@@ -252,6 +252,19 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
                                  std::to_string(needed) + " keyframes, got " + std::to_string(path.keyframes.size()));
   check_times(path);
   warn_w_first_rotations(path);
+  if (reader.has("track")) {
+    const std::string track = reader.string("track");
+    if (track == "spline") {
+      path.look_at_track = LookAtTrack::spline;
+    } else if (track != "exact" && track != "auto") {
+      reader.fail("track", "unknown value '" + track + "' (expected auto, exact or spline)");
+    } else if (track == "exact") {
+      path.look_at_track = LookAtTrack::exact;
+      for (std::size_t i = 0; i < path.keyframes.size(); ++i)
+        if (!path.keyframes[i].look_at)
+          reader.fail("track", "'exact' aims at look_at targets, but keyframes[" + std::to_string(i) + "] has a rotation");
+    }
+  }
 
   const bool loop = path.track.ends == EndCondition::loop;
   if (loop) {

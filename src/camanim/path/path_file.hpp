@@ -37,6 +37,12 @@ struct PathKeyframe {
   std::string name;
 };
 
+// How look-at keys turn the camera between keys: along the quaternion spline
+// through the key rotations, or aimed every frame at a target interpolated
+// along its own spline through the keys' targets (sequence/aim_track.hpp);
+// `automatic` aims exactly when every key looks at the same point (an orbit).
+enum class LookAtTrack { automatic, spline, exact };
+
 struct CameraPath {
   std::string source;  // file name used in messages
   double fps = 24.0;
@@ -47,6 +53,7 @@ struct CameraPath {
   TimingOptions timing;
   double aperture_radius = 0.0;  // thin-lens radius in metres; 0 = pinhole
   double focus_distance = 0.0;   // metres; required when aperture_radius > 0
+  LookAtTrack look_at_track = LookAtTrack::automatic;  // used when every key has look_at
   std::vector<PathKeyframe> keyframes;
   std::vector<std::string> warnings;  // e.g. normalised quaternions
 };

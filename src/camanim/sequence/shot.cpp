@@ -25,6 +25,7 @@ Shot::Shot(const CameraPath& path, std::optional<double> fps_override)
     throw InputError(located_message(path.source, "", "the shot lasts " + format_double(clock_->duration()) +
                                                           " s, which at " + format_double(fps_) + " fps is more than the " +
                                                           std::to_string(kMaxShotFrames) + " frames accepted"));
+  if (aims_exactly(path)) aim_.emplace(path);
   frame_count_ = path.keyframes.size() == 1 ? 1 : count_frames(clock_->duration(), fps_, track_->closed());
 }
 
@@ -34,7 +35,9 @@ PathSample Shot::sample_at_time(double time) const {
   const double shot_time = time - track_->begin_time();
   PathSample sample;
   sample.time = time;
-  sample.pose = track_->pose_at(clock_->track_time(shot_time));
+  const double track_time = clock_->track_time(shot_time);
+  sample.pose = track_->pose_at(track_time);
+  if (aim_) sample.pose.rotation = aim_->rotation_at(track_time, sample.pose.position, sample.pose.rotation);
   sample.speed = clock_->speed(shot_time);
   return sample;
 }

@@ -12,6 +12,7 @@
 #include "camanim/anim/camera_track.hpp"
 #include "camanim/anim/timing.hpp"
 #include "camanim/path/path_file.hpp"
+#include "camanim/sequence/aim_track.hpp"
 
 namespace camanim {
 
@@ -43,6 +44,7 @@ class Shot {
   double fps_;
   std::unique_ptr<CameraTrack> track_;  // the clock keeps pointers into the track
   std::unique_ptr<ShotClock> clock_;
+  std::optional<AimTrack> aim_;  // exact look-at tracking, when the path uses it
   int frame_count_ = 0;
 };
 
