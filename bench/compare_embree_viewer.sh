@@ -3,8 +3,13 @@
 # eyelight integrator on 2CylinderEngine.glb, same triangles, camera, size and threads.
 # Both sides run back to back in each of --repeats rounds; the best round of each counts.
 #
+# Then the same camera through the whole render job (`camanim render`'s code: write,
+# metadata, set-up) over --sequence-frames frames as PNG and EXR: the share outside
+# render_frame and the job's own ratio to the viewer.
+#
 #   bench/compare_embree_viewer.sh [--build DIR] [--resolution WxH] [--threads N]
 #                                  [--warmup W] [--frames N] [--repeats R] [--work DIR]
+#                                  [--sequence-frames N] [--formats "png exr"]
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -15,6 +20,8 @@ threads=2
 warmup=4
 frames=16
 repeats=3
+sequence_frames=24
+formats="png exr"
 
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -25,7 +32,9 @@ while [[ $# -gt 0 ]]; do
     --frames) frames="$2"; shift 2 ;;
     --repeats) repeats="$2"; shift 2 ;;
     --work) work="$2"; shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    --sequence-frames) sequence_frames="$2"; shift 2 ;;
+    --formats) formats="$2"; shift 2 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "compare_embree_viewer.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -85,6 +94,23 @@ verdict=$(awk -v r="$ratio" 'BEGIN{print (r >= 1.5) ? "met" : "MISSED"}')
 echo "best      embree viewer $best_viewer Mrays/s, camanim $best_camanim Mrays/s (means of $frames frames)"
 median_ratio=$(printf '%s\n' "${ratios[@]}" | sort -g | awk '{v[NR]=$1} END{print v[int((NR+1)/2)]}')
 echo "RATIO camanim/embree_viewer $ratio (best of each); per round ${ratios[*]} (median $median_ratio); best single frames $ratio_frame; target >= 1.5: $verdict"
+
+# The render job over a sequence: the same camera (bench/engine_camera.json, its fps
+# raised to give the frames), frames written to $work/sequence. Kernel-alone and job
+# passes alternate in each round; shares and Mrays/s are medians and bests of the rounds.
+for format in $formats; do
+  for fast in "" "--fast-encode"; do
+    [[ -n "$fast" && "$format" != png ]] && continue
+    sequence_out=$("$benchmark" sequence --scene "$model" --path "$here/engine_camera.json" --integrator eyelight \
+                   --resolution "$resolution" --threads "$threads" --frames "$sequence_frames" --format "$format" \
+                   --rounds "$repeats" --output-dir "$work/sequence" $fast)
+    read -r share_run share_kernel job_mrays kernel_mrays < <(sed -n 's/^SEQUENCE_SHARE //p' <<<"$sequence_out")
+    job_ratio=$(awk -v c="$job_mrays" -v v="$best_viewer" 'BEGIN{printf "%.2f", c / v}')
+    kernel_ratio=$(awk -v c="$kernel_mrays" -v v="$best_viewer" 'BEGIN{printf "%.2f", c / v}')
+    printf 'job       %s%s, %d frames: outside render_frame %s%% (in the run), %s%% (against render_frame alone); camanim render %s Mrays/s = %sx the viewer, render_frame alone %s Mrays/s = %sx\n' \
+           "$format" "${fast:+ $fast}" "$sequence_frames" "$share_run" "$share_kernel" "$job_mrays" "$job_ratio" "$kernel_mrays" "$kernel_ratio"
+  done
+done
 echo "load after: $(uptime | sed 's/.*load average/load average/')"
 
 # One image from each, to check by eye that they show the same view.

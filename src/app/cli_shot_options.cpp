@@ -127,6 +127,9 @@ void add_shot_options(CLI::App* command, ShotOptions& options) {
       ->capture_default_str();
   command->add_option("--exposure", shot.output.exposure_ev, "Exposure in stops (EV)")->capture_default_str();
   command->add_option("--bits", shot.output.bits, "Bits per channel: png/tif 8 or 16, exr 16 (half) or 32 (float)");
+  command->add_flag("--fast-encode", shot.output.fast_encode,
+                    "PNG without row filters: several times faster to write (for previews and quick looks), the "
+                    "same pixels, files the same size or larger");
   command->add_option("--environment", o->environment, "sky, constant, or an equirectangular HDR/EXR file")
       ->capture_default_str();
   command->add_option("--environment-color", o->environment_color, "R,G,B tint (linear)")->delimiter(',');

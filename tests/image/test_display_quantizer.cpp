@@ -59,3 +59,24 @@ TEST_CASE("DisplayQuantizer8 matches display_encode and rounding exactly", "[uni
   CHECK(quantize(inf) == display_code8(inf, tone_map, exposure));
   CHECK(quantize(1e30f) == 255);
 }
+
+TEST_CASE("DisplayQuantizer8's bucket table gives the codes of its binary search", "[unit]") {
+  const ToneMap tone_map = GENERATE(ToneMap::none, ToneMap::aces, ToneMap::reinhard);
+  const double exposure = GENERATE(0.0, -8.0, 6.5);
+  const DisplayQuantizer8 quantize(tone_map, exposure);
+  int mismatches = 0;
+  // Every 4099th bit pattern: all signs, exponents, infinities and NaNs.
+  for (std::uint64_t bits = 0; bits <= 0xFFFFFFFFull; bits += 4099) {
+    const float value = std::bit_cast<float>(static_cast<std::uint32_t>(bits));
+    if (quantize(value) != quantize.search(value)) ++mismatches;
+  }
+  // Both sides of every step, where a bucket's climb matters.
+  for (unsigned k = 1; k <= 255; ++k) {
+    const float step = quantize.step(k);
+    if (!std::isfinite(step)) continue;
+    for (const float value : {step, std::nextafter(step, -1.0f), std::nextafter(step, 1e30f)})
+      if (quantize(value) != quantize.search(value)) ++mismatches;
+  }
+  CHECK(mismatches == 0);
+  CHECK(quantize(std::numeric_limits<float>::infinity()) == quantize.search(std::numeric_limits<float>::infinity()));
+}

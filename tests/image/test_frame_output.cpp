@@ -510,3 +510,49 @@ TEST_CASE("image: bad extensions, bit depths and buffers are rejected before wri
   bad_depth.depth = {1.0f};
   CHECK_THROWS_AS(write_frame(dir / "f.png", bad_depth, OutputSettings{}, example_metadata()), InternalError);
 }
+
+TEST_CASE("image: one FrameWriter across frames and settings writes what write_frame writes", "[unit][image]") {
+  const TempFolder folder("frame_writer");
+  FrameWriter writer;
+  const auto bytes = [](const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  struct Case {
+    const char* name;
+    int width, height;
+    OutputSettings settings;
+  };
+  OutputSettings exposed;
+  exposed.tone_map = ToneMap::none;
+  exposed.exposure_ev = 1.5;
+  OutputSettings sixteen;
+  sixteen.bits = 16;
+  OutputSettings no_alpha;
+  no_alpha.write_alpha = false;
+  const Case cases[] = {{"a.png", 9, 5, {}},        {"b.png", 9, 5, exposed}, {"c.png", 4, 7, sixteen},
+                        {"d.png", 9, 5, no_alpha},  {"e.exr", 6, 3, {}},      {"f.png", 9, 5, {}}};
+  int index = 0;
+  for (const Case& c : cases) {
+    FrameBuffer buffer;
+    buffer.width = c.width;
+    buffer.height = c.height;
+    for (int i = 0; i < c.width * c.height; ++i) {
+      const float v = 0.07f * static_cast<float>(i + index);
+      buffer.rgba.insert(buffer.rgba.end(), {v, v * 0.5f, 2.0f - v, std::min(1.0f, 0.2f * static_cast<float>(i % 6))});
+    }
+    buffer.rgba[5] = std::numeric_limits<float>::quiet_NaN();
+    buffer.rgba[8] = std::numeric_limits<float>::infinity();
+    const FrameMetadata metadata = example_metadata();
+    const WriteReport reused = writer.write(folder / "reused" / c.name, buffer, c.settings, metadata);
+    const WriteReport fresh = write_frame(folder / "fresh" / c.name, buffer, c.settings, metadata);
+    CHECK(reused.nonfinite_values == 2);
+    CHECK(reused.nonfinite_values == fresh.nonfinite_values);
+    if (fs::path(c.name).extension() == ".png") {
+      CHECK(bytes(folder / "reused" / c.name) == bytes(folder / "fresh" / c.name));
+    } else {
+      CHECK(read_back(folder / "reused" / c.name).pixels == read_back(folder / "fresh" / c.name).pixels);
+    }
+    ++index;
+  }
+}

@@ -31,6 +31,11 @@ DisplayQuantizer8::DisplayQuantizer8(ToneMap tone_map, double exposure_ev) {
     step_[k] = std::bit_cast<float>(low);
   }
   step_[0] = -std::numeric_limits<float>::infinity();
+  step_[256] = std::numeric_limits<float>::quiet_NaN();
+  // Buckets of negative values and NaNs (sign bit set, or above +inf) keep code 0;
+  // so does +inf's bucket, which it shares with NaNs: +inf climbs the steps.
+  for (std::uint32_t bucket = 0; bucket < (infinity_bits >> 16); ++bucket)
+    bucket_code_[bucket] = search(std::bit_cast<float>(bucket << 16));
 }
 
 }  // namespace camanim

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <system_error>
 #include <utility>
 
+#include <OpenImageIO/half.h>
 #include <OpenImageIO/imageio.h>
 
 #include "camanim/base/name_table.hpp"
@@ -174,25 +176,36 @@ void check_size(const std::vector<float>& values, std::size_t pixels, std::size_
   }
 }
 
-template <typename Out>
-std::vector<Out> encode_ldr(const std::vector<float>& rgba, std::size_t pixels, int out_channels,
-                            const OutputSettings& settings, bool unassociate, const Canvas* overlay = nullptr) {
-  constexpr float kMax = static_cast<float>((1u << (8 * sizeof(Out))) - 1u);
-  std::vector<Out> out(pixels * static_cast<std::size_t>(out_channels));
-  if constexpr (sizeof(Out) == 1) {
-    if (!overlay) {  // the common case: the same codes without a pow() per channel
-      const DisplayQuantizer8 quantize(settings.tone_map, settings.exposure_ev);
-      for (std::size_t p = 0; p < pixels; ++p) {
-        const float* in = &rgba[4 * p];
-        const float alpha = std::clamp(in[3], 0.0f, 1.0f);
-        const float scale = unassociate && alpha > 0.0f ? 1.0f / alpha : 1.0f;
-        Out* o = &out[p * static_cast<std::size_t>(out_channels)];
-        for (int c = 0; c < 3; ++c) o[c] = quantize(in[c] * scale);
-        if (out_channels == 4) o[3] = static_cast<Out>(std::lround(alpha * kMax));
-      }
-      return out;
+// 8-bit colour without an overlay, the common case, read straight from the
+// frame: a non-finite value counts and gives 0, as sanitise() would make it,
+// and the table quantiser gives the codes without a pow() per channel.
+std::size_t encode_ldr8(const std::vector<float>& rgba, std::size_t pixels, int out_channels,
+                        const DisplayQuantizer8& quantize, bool unassociate, std::vector<std::uint8_t>& out) {
+  out.resize(pixels * static_cast<std::size_t>(out_channels));
+  std::size_t nonfinite = 0;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    float in[4];
+    for (int c = 0; c < 4; ++c) {
+      const float value = rgba[4 * p + static_cast<std::size_t>(c)];
+      const bool finite = std::isfinite(value);
+      nonfinite += finite ? 0 : 1;
+      in[c] = finite ? value : 0.0f;
     }
+    const float alpha = std::clamp(in[3], 0.0f, 1.0f);
+    const float scale = unassociate && alpha > 0.0f ? 1.0f / alpha : 1.0f;
+    std::uint8_t* o = &out[p * static_cast<std::size_t>(out_channels)];
+    for (int c = 0; c < 3; ++c) o[c] = quantize(in[c] * scale);
+    if (out_channels == 4) o[3] = static_cast<std::uint8_t>(std::lround(alpha * 255.0f));
   }
+  return nonfinite;
+}
+
+// 8/16-bit colour with display_encode() per channel (16-bit, or an overlay composited in).
+template <typename Out>
+void encode_ldr(const std::vector<float>& rgba, std::size_t pixels, int out_channels, const OutputSettings& settings,
+                bool unassociate, const Canvas* overlay, std::vector<Out>& out) {
+  constexpr float kMax = static_cast<float>((1u << (8 * sizeof(Out))) - 1u);
+  out.resize(pixels * static_cast<std::size_t>(out_channels));
   for (std::size_t p = 0; p < pixels; ++p) {
     const float* in = &rgba[4 * p];
     float alpha = std::clamp(in[3], 0.0f, 1.0f);
@@ -215,7 +228,6 @@ std::vector<Out> encode_ldr(const std::vector<float>& rgba, std::size_t pixels, 
     for (int c = 0; c < 3; ++c) o[c] = static_cast<Out>(std::lround(std::clamp(display[c], 0.0f, 1.0f) * kMax));
     if (out_channels == 4) o[3] = static_cast<Out>(std::lround(alpha * kMax));
   }
-  return out;
 }
 
 struct ExrLayer {
@@ -228,7 +240,7 @@ struct ExrLayer {
 // Writes `layers` interleaved into one EXR; colour_format is HALF or FLOAT.
 void write_exr(const fs::path& temporary, const fs::path& target, int width, int height,
                const std::vector<ExrLayer>& layers, OIIO::TypeDesc colour_format,
-               const std::vector<std::pair<std::string, std::string>>& entries) {
+               const std::vector<std::pair<std::string, std::string>>& entries, std::vector<std::uint8_t>& native) {
   int channel_count = 0;
   for (const ExrLayer& layer : layers) channel_count += static_cast<int>(layer.channels.size());
   OIIO::ImageSpec spec(width, height, channel_count, colour_format);
@@ -248,17 +260,32 @@ void write_exr(const fs::path& temporary, const fs::path& target, int width, int
   spec.attribute("compression", "zip");
   add_metadata(spec, FrameFormat::exr, entries);
 
+  // The pixels in the file's own per-channel formats (OIIO's TypeUnknown), so that
+  // OIIO does not convert them: its float-to-half conversion was a fifth of a
+  // frame's write. Imath's half() rounds to nearest even, as OIIO's conversion did.
   const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  std::vector<float> interleaved(pixels * static_cast<std::size_t>(channel_count));
+  const std::size_t half_bytes = colour_format == OIIO::TypeDesc::HALF ? 2 : 4;
+  std::size_t pixel_bytes = 0;
+  for (const ExrLayer& layer : layers) pixel_bytes += layer.channels.size() * (layer.full_float ? 4 : half_bytes);
+  native.resize(pixels * pixel_bytes);
   std::size_t offset = 0;
   for (const ExrLayer& layer : layers) {
     const std::size_t n = layer.channels.size();
-    for (std::size_t p = 0; p < pixels; ++p)
-      for (std::size_t c = 0; c < n; ++c)
-        interleaved[p * static_cast<std::size_t>(channel_count) + offset + c] = (*layer.values)[p * n + c];
-    offset += n;
+    const std::vector<float>& values = *layer.values;
+    std::uint8_t* out = native.data() + offset;
+    if (layer.full_float || half_bytes == 4) {
+      for (std::size_t p = 0; p < pixels; ++p, out += pixel_bytes) std::memcpy(out, &values[p * n], n * 4);
+      offset += n * 4;
+    } else {
+      for (std::size_t p = 0; p < pixels; ++p, out += pixel_bytes)
+        for (std::size_t c = 0; c < n; ++c) {
+          const std::uint16_t bits = Imath::half(values[p * n + c]).bits();
+          std::memcpy(out + 2 * c, &bits, 2);
+        }
+      offset += n * 2;
+    }
   }
-  write_image_file(temporary, target, spec, OIIO::TypeDesc::FLOAT, interleaved.data());
+  write_image_file(temporary, target, spec, OIIO::TypeUnknown, native.data());
 }
 
 }  // namespace
@@ -349,11 +376,51 @@ float display_encode(float linear, ToneMap tone_map, double exposure_ev) {
 
 WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const OutputSettings& settings,
                         const FrameMetadata& metadata) {
-  return write_frame(file, buffer, settings, metadata, nullptr);
+  return FrameWriter().write(file, buffer, settings, metadata, nullptr);
 }
 
 WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const OutputSettings& settings,
                         const FrameMetadata& metadata, const Canvas* overlay) {
+  return FrameWriter().write(file, buffer, settings, metadata, overlay);
+}
+
+struct FrameWriter::Scratch {
+  std::optional<DisplayQuantizer8> quantizer;  // for tone_map and exposure_ev
+  ToneMap tone_map = ToneMap::none;
+  double exposure_ev = 0.0;
+  std::vector<float> rgba, depth, normal, albedo, variance, colour;
+  std::vector<std::uint8_t> bytes;    // 8-bit pixels, or an EXR's pixels in its own formats
+  std::vector<std::uint16_t> words;   // 16-bit pixels
+
+  const DisplayQuantizer8& quantizer_for(const OutputSettings& settings) {
+    if (!quantizer || tone_map != settings.tone_map || exposure_ev != settings.exposure_ev) {
+      quantizer.emplace(settings.tone_map, settings.exposure_ev);
+      tone_map = settings.tone_map;
+      exposure_ev = settings.exposure_ev;
+    }
+    return *quantizer;
+  }
+};
+
+FrameWriter::FrameWriter() : scratch_(std::make_unique<Scratch>()) {}
+FrameWriter::~FrameWriter() = default;
+FrameWriter::FrameWriter(FrameWriter&&) noexcept = default;
+FrameWriter& FrameWriter::operator=(FrameWriter&&) noexcept = default;
+
+namespace {
+
+// `values` with non-finite entries zeroed, in `scratch` (reused across frames); counts them into `count`.
+const std::vector<float>& sanitised(const std::vector<float>& values, std::vector<float>& scratch,
+                                    bool allow_positive_infinity, std::size_t& count) {
+  scratch.assign(values.begin(), values.end());
+  count += sanitise(scratch, allow_positive_infinity);
+  return scratch;
+}
+
+}  // namespace
+
+WriteReport FrameWriter::write(const fs::path& file, const FrameBuffer& buffer, const OutputSettings& settings,
+                               const FrameMetadata& metadata, const Canvas* overlay) {
   validate_output_settings(file, settings);
   const FrameFormat format = frame_format(file);
   if (buffer.width <= 0 || buffer.height <= 0) {
@@ -371,14 +438,18 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
     throw InternalError("write_frame: overlay is " + std::to_string(overlay->width) + "x" + std::to_string(overlay->height) +
                         ", frame is " + std::to_string(buffer.width) + "x" + std::to_string(buffer.height));
 
+  Scratch& scratch = *scratch_;
   WriteReport report;
-  std::vector<float> rgba = buffer.rgba;
-  report.nonfinite_values = sanitise(rgba, false);
-  std::vector<float> depth = buffer.depth, normal = buffer.normal, albedo = buffer.albedo, variance = buffer.variance;
-  report.nonfinite_aov_values =
-      sanitise(depth, true) + sanitise(normal, false) + sanitise(albedo, false) + sanitise(variance, false);
-
   const int bits = settings.bits != 0 ? settings.bits : (format == FrameFormat::exr ? 16 : 8);
+  // 8-bit colour without an overlay is quantised straight from the frame (encode_ldr8); the rest from a sanitised copy.
+  const bool direct_8bit = format != FrameFormat::exr && bits == 8 && !overlay;
+  const std::vector<float>& rgba =
+      direct_8bit ? buffer.rgba : sanitised(buffer.rgba, scratch.rgba, false, report.nonfinite_values);
+  const std::vector<float>& depth = sanitised(buffer.depth, scratch.depth, true, report.nonfinite_aov_values);
+  const std::vector<float>& normal = sanitised(buffer.normal, scratch.normal, false, report.nonfinite_aov_values);
+  const std::vector<float>& albedo = sanitised(buffer.albedo, scratch.albedo, false, report.nonfinite_aov_values);
+  const std::vector<float>& variance = sanitised(buffer.variance, scratch.variance, false, report.nonfinite_aov_values);
+
   const auto entries = metadata_entries(metadata, transform_summary(format, settings, bits));
 
   create_parent_folders(file);
@@ -397,7 +468,8 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
   if (format == FrameFormat::exr) {
     const OIIO::TypeDesc colour_format = bits == 32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF;
     const auto gain = static_cast<float>(std::exp2(settings.exposure_ev));
-    std::vector<float> colour;
+    std::vector<float>& colour = scratch.colour;
+    colour.clear();
     colour.reserve(pixels * (settings.write_alpha ? 4 : 3));
     for (std::size_t p = 0; p < pixels; ++p) {
       const float* top = overlay ? &overlay->rgba[4 * p] : nullptr;
@@ -415,7 +487,7 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
                                            : std::vector<std::string>{"R", "G", "B"},
                       false});
     layers.insert(layers.end(), aovs.begin(), aovs.end());
-    write_exr(pending.add(file), file, buffer.width, buffer.height, layers, colour_format, entries);
+    write_exr(pending.add(file), file, buffer.width, buffer.height, layers, colour_format, entries, scratch.bytes);
     pending.commit();
     report.files.push_back(file);
     return report;
@@ -424,7 +496,8 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
   // png / jpg / tif: AOVs go to their own EXR files, written (and renamed) first.
   for (const ExrLayer& layer : aovs) {
     const fs::path target = aov_path(file, layer.aov_name);
-    write_exr(pending.add(target), target, buffer.width, buffer.height, {layer}, OIIO::TypeDesc::HALF, entries);
+    write_exr(pending.add(target), target, buffer.width, buffer.height, {layer}, OIIO::TypeDesc::HALF, entries,
+              scratch.bytes);
     report.files.push_back(target);
   }
 
@@ -440,15 +513,22 @@ WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const O
   // zlib level 1 (Blender's default PNG compression is 15%, about the same):
   // frames come out about 6% larger than at zlib's default 6, several times faster.
   if (format == FrameFormat::png) spec.attribute("png:compressionLevel", 1);
+  // PNG_FILTER_NONE: libpng's adaptive choice among its five row filters was
+  // more than half of a frame's encode at zlib level 1.
+  if (format == FrameFormat::png && settings.fast_encode) spec.attribute("png:filter", 0x08);
   add_metadata(spec, format, entries);
 
   const fs::path temporary = pending.add(file);
   if (bits == 16) {
-    const auto pixels16 = encode_ldr<std::uint16_t>(rgba, pixels, channels, settings, alpha, overlay);
-    write_image_file(temporary, file, spec, pixel_type, pixels16.data());
+    encode_ldr<std::uint16_t>(rgba, pixels, channels, settings, alpha, overlay, scratch.words);
+    write_image_file(temporary, file, spec, pixel_type, scratch.words.data());
   } else {
-    const auto pixels8 = encode_ldr<std::uint8_t>(rgba, pixels, channels, settings, alpha, overlay);
-    write_image_file(temporary, file, spec, pixel_type, pixels8.data());
+    if (direct_8bit)
+      report.nonfinite_values =
+          encode_ldr8(rgba, pixels, channels, scratch.quantizer_for(settings), alpha, scratch.bytes);
+    else
+      encode_ldr<std::uint8_t>(rgba, pixels, channels, settings, alpha, overlay, scratch.bytes);
+    write_image_file(temporary, file, spec, pixel_type, scratch.bytes.data());
   }
   pending.commit();
   report.files.push_back(file);

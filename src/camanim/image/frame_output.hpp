@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -52,6 +53,10 @@ struct OutputSettings {
   // png and tif also allow 16; exr allows 32 (float); jpg only 8.
   int bits = 0;
   bool write_alpha = true;  // ignored by jpg, which has no alpha
+  // png: no row filters before zlib (level 1 either way): several times less
+  // encoding work, the same pixels, files of about the same size on clean
+  // renders and larger on noisy ones. Not part of fingerprints (the pixels are equal).
+  bool fast_encode = false;
 };
 
 // Stored in the image header (keys listed in docs/output.md).
@@ -116,6 +121,25 @@ WriteReport write_frame(const std::filesystem::path& file, const FrameBuffer& bu
 // linear colour. Throws InternalError when the canvas size differs.
 WriteReport write_frame(const std::filesystem::path& file, const FrameBuffer& buffer,
                         const OutputSettings& settings, const FrameMetadata& metadata, const Canvas* overlay);
+
+// Writes frames as write_frame() does, keeping what one write sets up for the
+// next (the display quantiser of the last settings, the pixel buffers), so a
+// sequence allocates nothing per frame. Not thread-safe: one per writing thread.
+class FrameWriter {
+ public:
+  FrameWriter();
+  ~FrameWriter();
+  FrameWriter(FrameWriter&&) noexcept;
+  FrameWriter& operator=(FrameWriter&&) noexcept;
+
+  // write_frame() with `overlay` (nullptr = none); the same bytes, the same errors.
+  WriteReport write(const std::filesystem::path& file, const FrameBuffer& buffer, const OutputSettings& settings,
+                    const FrameMetadata& metadata, const Canvas* overlay = nullptr);
+
+ private:
+  struct Scratch;
+  std::unique_ptr<Scratch> scratch_;
+};
 
 // The camanim:* header entries of a frame written by write_frame() (plus
 // "Software"), all as text; empty when the file is missing or unreadable.

@@ -11,11 +11,15 @@
 namespace camanim {
 namespace fs = std::filesystem;
 
-ImageSequenceSink::ImageSequenceSink(ImageSequenceOptions options) : options_(std::move(options)) {}
+ImageSequenceSink::ImageSequenceSink(ImageSequenceOptions options)
+    : options_(std::move(options)), writes_(options_.writer_threads, options_.frames_in_flight) {}
 
-ImageSequenceSink::~ImageSequenceSink() {
-  // An exception elsewhere must not leave a write running on a frame being destroyed.
-  wait_for_write();
+// An exception elsewhere must not leave a write running on a frame being destroyed.
+ImageSequenceSink::~ImageSequenceSink() { wait_for_write(); }
+
+double ImageSequenceSink::write_seconds() const {
+  const std::lock_guard lock(seconds_mutex_);
+  return write_seconds_;
 }
 
 fs::path ImageSequenceSink::file_of(int frame) const { return frame_output_path(options_.pattern, frame); }
@@ -50,30 +54,25 @@ bool ImageSequenceSink::up_to_date(const ShotFingerprints& fingerprints, int fra
   return read_frame_fingerprint(file_of(frame)) == fingerprints.of(frame);
 }
 
-void ImageSequenceSink::complete_pending_write() {
-  if (pending_write_.valid()) write_seconds_ += pending_write_.get();
-}
-
 void ImageSequenceSink::consume(const ShotSession& session, const FramePtr& frame) {
   std::optional<Canvas> overlay;
   if (options_.overlay_path) {
     const ShotPlan& plan = session.plan();
     overlay = draw_frame_overlay(frame->camera, plan.path(), plan.shot(), frame->frame, &session.render_scene().tracer());
   }
-  // The previous frame's file must be complete before this one is handed over, so
-  // at most one write overlaps rendering and its errors surface one frame late at most.
-  complete_pending_write();
-  pending_write_ = std::async(std::launch::async, [frame, file = file_of(frame->frame), output = session.plan().spec().output,
-                                                   metadata = session.metadata(*frame, extra_settings()),
-                                                   overlay = std::move(overlay), written = written_] {
+  // Waits while the queue is full, and rethrows an earlier frame's write error.
+  writes_.push([this, frame, file = file_of(frame->frame), output = session.plan().spec().output,
+                metadata = session.metadata(*frame, extra_settings()), overlay = std::move(overlay),
+                written = written_](FrameWriter& writer) {
     const auto start = std::chrono::steady_clock::now();
-    write_frame(file, frame->image, output, metadata, overlay ? &*overlay : nullptr);
+    writer.write(file, frame->image, output, metadata, overlay ? &*overlay : nullptr);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (written) written(frame->frame);  // at once: a claim must not outlive its frame's rename
-    return seconds;
+    const std::lock_guard lock(seconds_mutex_);
+    write_seconds_ += seconds;
   });
 }
 
-void ImageSequenceSink::finish() { complete_pending_write(); }
+void ImageSequenceSink::finish() { writes_.finish(); }
 
 }  // namespace camanim

@@ -1,17 +1,18 @@
 // The image-sequence sink: each frame written atomically to its file of an
 // output pattern, with its pose and fingerprint in the header, optionally with
 // the path overlay drawn in (review copies), in the background while the next
-// frame renders.
+// frames render (write_queue.hpp).
 #pragma once
 
 #include <filesystem>
 #include <functional>
-#include <future>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include "camanim/pipeline/frame_sink.hpp"
 #include "camanim/pipeline/shot_fingerprint.hpp"
+#include "camanim/pipeline/write_queue.hpp"
 
 namespace camanim {
 
@@ -20,6 +21,12 @@ struct ImageSequenceOptions {
   bool overwrite = false;      // replace existing files
   bool skip_existing = false;  // keep files whose fingerprint matches
   bool overlay_path = false;   // draw the upcoming path, next keys and a frame stamp in
+  // Background writing: writer threads, and frames handed over but not yet on
+  // disk at most (each holds its frame's buffers). One thread keeps up with
+  // rendering on two cores; two frames in flight let a slow encode of one
+  // frame overlap the next two renders.
+  int writer_threads = 1;
+  int frames_in_flight = 2;
 };
 
 class ImageSequenceSink final : public FrameSink {
@@ -38,28 +45,26 @@ class ImageSequenceSink final : public FrameSink {
   // Whether `frame`'s file exists with the fingerprint it would have now.
   bool up_to_date(const ShotFingerprints& fingerprints, int frame) const;
   // Called with each frame number once its file is complete (right after the
-  // rename, on the writing thread).
+  // rename, on a writing thread; frames may complete out of order with several threads).
   void on_written(std::function<void(int frame)> callback) { written_ = std::move(callback); }
-  // Waits for a write in flight without reporting its errors (for destructors).
-  void wait_for_write() const noexcept {
-    if (pending_write_.valid()) pending_write_.wait();
-  }
+  // Waits for the writes in flight without reporting their errors (for destructors).
+  void wait_for_write() noexcept { writes_.wait(); }
 
   void consume(const ShotSession& session, const FramePtr& frame) override;
   void finish() override;
 
   std::filesystem::path file_of(int frame) const;
-  double write_seconds() const { return write_seconds_; }
+  // Writing time summed over the frames written (on the writer threads).
+  double write_seconds() const;
   // What this sink changes about a frame, for its fingerprint ("overlay=path").
   std::string extra_settings() const;
 
  private:
-  void complete_pending_write();
-
   ImageSequenceOptions options_;
-  std::future<double> pending_write_;  // at most one write overlaps rendering
   std::function<void(int frame)> written_;
+  mutable std::mutex seconds_mutex_;
   double write_seconds_ = 0.0;
+  WriteQueue writes_;  // last: its destructor waits for writes that use the members above
 };
 
 }  // namespace camanim

@@ -37,7 +37,14 @@ ShotSession::ShotSession(ShotPlan plan, SceneLibrary& library, std::ostream& log
 
 RenderedFrame ShotSession::render(int frame, std::uint64_t seed) const {
   RenderedFrame result;
+  render(frame, seed, result);
+  return result;
+}
+
+void ShotSession::render(int frame, std::uint64_t seed, RenderedFrame& result) const {
   result.frame = frame;
+  result.stats = {};
+  result.batches.clear();
   result.sample = plan_.shot().sample(frame);
   result.camera = shot_camera(plan_.path(), result.sample, plan_.width(), plan_.height());
   result.seed = seed;
@@ -53,11 +60,11 @@ RenderedFrame ShotSession::render(int frame, std::uint64_t seed) const {
     if (!settings.aov_normal) result.image.normal.clear();
     if (!settings.aov_albedo) result.image.albedo.clear();
     if (!settings.aov_variance) result.image.variance.clear();
-    return result;
+    return;
   }
   if (batches <= 1) {
-    result.image = render_frame(render_scene(), result.camera, settings, frame, &result.stats);
-    return result;
+    render_frame(render_scene(), result.camera, settings, frame, result.image, &result.stats);
+    return;
   }
   settings.spp = settings.samples_per_pixel() / batches;
   for (int k = 0; k < batches; ++k) {
@@ -69,7 +76,6 @@ RenderedFrame ShotSession::render(int frame, std::uint64_t seed) const {
     result.stats.nonfinite_samples += stats.nonfinite_samples;
   }
   result.image = mean_of_batches(result.batches);
-  return result;
 }
 
 FrameBuffer ShotSession::render_view(const FrameCamera& camera, int frame) const {

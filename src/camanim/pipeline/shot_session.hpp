@@ -47,6 +47,9 @@ class ShotSession {
   // Renders `frame` with the spec's seed, or another base seed.
   RenderedFrame render(int frame) const { return render(frame, settings_.seed); }
   RenderedFrame render(int frame, std::uint64_t seed) const;
+  // The same into `into`, reusing its buffers (render_sequence's recycled frames).
+  void render(int frame, RenderedFrame& into) const { render(frame, settings_.seed, into); }
+  void render(int frame, std::uint64_t seed, RenderedFrame& into) const;
   // Renders another view (overviews, thumbnails) with the shot's settings; `frame` feeds the random streams.
   FrameBuffer render_view(const FrameCamera& camera, int frame) const;
   // One pixel of `frame`, exactly as render() computes it (batches = 1).

@@ -175,20 +175,33 @@ void store(FrameBuffer& buffer, int x, int y, const glm::vec4& rgba) {
 
 FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
                          int frame, FrameStats* stats) {
+  FrameBuffer buffer;
+  render_frame(scene, camera, settings, frame, buffer, stats);
+  return buffer;
+}
+
+void render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame,
+                  FrameBuffer& buffer, FrameStats* stats) {
   // Callers validate cameras with their file names; this keeps Embree's ray assertions unreachable.
   if (!is_renderable(camera))
     throw InputError("frame " + std::to_string(frame) + ": the camera is too far out or degenerate to render");
   const auto start = std::chrono::steady_clock::now();
-  FrameBuffer buffer;
   buffer.width = camera.width;
   buffer.height = camera.height;
   const std::size_t pixels = static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
-  buffer.rgba.resize(pixels * 4);
-  if (settings.aov_depth) buffer.depth.resize(pixels);
-  if (settings.aov_normal) buffer.normal.resize(pixels * 3);
-  if (settings.aov_albedo) buffer.albedo.resize(pixels * 3);
+  // resize() keeps a reused buffer's memory and values: no zeroing, since every
+  // pixel below is written (by the integrators' tile loops, write_aovs and render_adaptive).
+  const auto size_for = [pixels](std::vector<float>& values, bool wanted, std::size_t per_pixel) {
+    if (wanted) values.resize(pixels * per_pixel);
+    else values.clear();
+  };
   const bool variance = settings.aov_variance && !settings.adaptive_sampling() && settings.integrator != Integrator::eyelight;
-  if (variance) buffer.variance.resize(pixels);
+  size_for(buffer.rgba, true, 4);
+  size_for(buffer.depth, settings.aov_depth, 1);
+  size_for(buffer.normal, settings.aov_normal, 3);
+  size_for(buffer.albedo, settings.aov_albedo, 3);
+  size_for(buffer.variance, variance, 1);
+  size_for(buffer.samples, settings.adaptive_sampling(), 1);
 
   const render::PixelKernel kernel(scene, camera, settings, frame);
   const int tiles_x = (camera.width + kTileSize - 1) / kTileSize;
@@ -198,7 +211,6 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
   const bool any_aov = settings.aov_depth || settings.aov_normal || settings.aov_albedo;
   const bool adaptive = settings.adaptive_sampling();
   if (adaptive) {
-    buffer.samples.resize(pixels);
     const render::AdaptiveStats adaptive_stats = render::render_adaptive(kernel, buffer, start);
     total_rays += adaptive_stats.rays;
     total_nonfinite += adaptive_stats.nonfinite;
@@ -262,7 +274,6 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
     stats->rays = total_rays;
     stats->nonfinite_samples = total_nonfinite;
   }
-  return buffer;
 }
 
 glm::vec4 render_pixel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,

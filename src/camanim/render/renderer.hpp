@@ -49,6 +49,11 @@ struct FrameStats {
 // Renders one frame at the camera's resolution; `frame` feeds the random streams.
 FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
                          int frame, FrameStats* stats = nullptr);
+// The same into `buffer`, reusing its memory: a sequence that renders into the
+// same buffers allocates nothing and faults no pages in per frame. Every pixel of
+// rgba and of each AOV the settings ask for is overwritten, the others are cleared.
+void render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame,
+                  FrameBuffer& buffer, FrameStats* stats = nullptr);
 
 // Re-renders a single pixel exactly as render_frame() computes it (for debugging).
 glm::vec4 render_pixel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
