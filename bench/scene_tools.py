@@ -5,6 +5,7 @@
 #   scene_tools.py relmse IMAGE REFERENCE -> relative MSE of IMAGE against REFERENCE
 #   scene_tools.py path PX PY PZ TX TY TZ VFOV W H OUT.json -> a still camanim camera path
 #   scene_tools.py seedmse A1 A2 B1 B2   -> relative MSE of A and of B, from two seeds each
+#   scene_tools.py manylights OUT.gltf N -> a 40 m hall floor under N small emissive panels and pillars
 #
 # Relative MSE is mean((x - r)^2 / (r^2 + 0.01)) over the pixels' RGB channels, the
 # figure Rousselle et al. and the denoising literature use; 0.01 keeps black pixels finite.
@@ -104,6 +105,74 @@ def seed_mse(a1, a2, b1, b2):
     return [float(numpy.mean((x - y) ** 2 / denominator) / 2.0) for x, y in (images[:2], images[2:])]
 
 
+def many_lights(out, count):
+    """A 40 m hall floor lit only by `count` equal 0.3 m ceiling panels (a jittered
+    grid at 2.6-3.2 m; each lights mainly the floor below it) with 81 pillars that
+    cast shadows: the case a light tree is for, where choosing by power is choosing
+    uniformly. Deterministic (fixed seed)."""
+    import base64
+    import random
+    rng = random.Random(7)
+    positions, indices = [], []
+
+    def quad(corners):
+        base = len(positions)
+        positions.extend(corners)
+        indices.extend([base, base + 1, base + 2, base, base + 2, base + 3])
+
+    def box(lo, hi):
+        (x0, y0, z0), (x1, y1, z1) = lo, hi
+        for c in ([(x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)], [(x1, y0, z0), (x0, y0, z0), (x0, y1, z0), (x1, y1, z0)],
+                  [(x1, y0, z1), (x1, y0, z0), (x1, y1, z0), (x1, y1, z1)], [(x0, y0, z0), (x0, y0, z1), (x0, y1, z1), (x0, y1, z0)],
+                  [(x0, y1, z1), (x1, y1, z1), (x1, y1, z0), (x0, y1, z0)]):
+            quad(c)
+
+    half = 20.0
+    quad([(-half, 0, half), (half, 0, half), (half, 0, -half), (-half, 0, -half)])  # floor, facing +Y
+    for i in range(-4, 5):
+        for j in range(-4, 5):
+            x, z = 4.0 * i + 2.0, 4.0 * j + 2.0
+            box((x - 0.25, 0, z - 0.25), (x + 0.25, 3.0, z + 0.25))
+    grey = (positions, indices)
+    positions, indices = [], []
+    side = max(1, round(math.sqrt(count)))
+    lights = 0
+    for i in range(side):
+        for j in range(side):
+            if lights == count:
+                break
+            x = -half + (i + 0.5 + rng.uniform(-0.3, 0.3)) * 2 * half / side
+            z = -half + (j + 0.5 + rng.uniform(-0.3, 0.3)) * 2 * half / side
+            y, r = 2.6 + rng.uniform(0, 0.6), 0.15
+            quad([(x - r, y, z - r), (x + r, y, z - r), (x + r, y, z + r), (x - r, y, z + r)])  # facing -Y
+            lights += 1
+    panels = (positions, indices)
+    blob, views, accessors, meshes = b"", [], [], []
+    for name, (pos, idx) in (("floor_and_pillars", grey), ("panels", panels)):
+        p = struct.pack(f"<{3 * len(pos)}f", *[c for v in pos for c in v])
+        k = struct.pack(f"<{len(idx)}I", *idx)
+        for data, target in ((p, 34962), (k, 34963)):
+            views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(data), "target": target})
+            blob += data
+        lo = [min(v[a] for v in pos) for a in range(3)]
+        hi = [max(v[a] for v in pos) for a in range(3)]
+        accessors.append({"bufferView": len(views) - 2, "componentType": 5126, "count": len(pos), "type": "VEC3", "min": lo, "max": hi})
+        accessors.append({"bufferView": len(views) - 1, "componentType": 5125, "count": len(idx), "type": "SCALAR"})
+        meshes.append({"name": name, "primitives": [{"attributes": {"POSITION": len(accessors) - 2}, "indices": len(accessors) - 1,
+                                                     "material": len(meshes)}]})
+    materials = [{"name": "grey", "pbrMetallicRoughness": {"baseColorFactor": [0.6, 0.6, 0.6, 1], "metallicFactor": 0, "roughnessFactor": 0.8}},
+                 {"name": "panel", "emissiveFactor": [1.0, 0.8, 0.6], "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 30.0}},
+                  "pbrMetallicRoughness": {"baseColorFactor": [0.1, 0.1, 0.1, 1]}}]
+    gltf = {"asset": {"version": "2.0", "generator": "camanim bench/scene_tools.py manylights"},
+            "extensionsUsed": ["KHR_materials_emissive_strength"], "scene": 0, "scenes": [{"nodes": [0, 1]}],
+            "nodes": [{"name": "floor_and_pillars", "mesh": 0}, {"name": "panels", "mesh": 1}], "meshes": meshes,
+            "materials": materials, "accessors": accessors, "bufferViews": views,
+            "buffers": [{"byteLength": len(blob), "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}]}
+    with open(out, "w") as f:
+        json.dump(gltf, f)
+    return lights
+
+
 def main():
     command, args = sys.argv[1], sys.argv[2:]
     if command == "camera":
@@ -112,6 +181,8 @@ def main():
         print(f"{relmse(args[0], args[1]):.6g}")
     elif command == "seedmse":
         print(" ".join(f"{v:.6g}" for v in seed_mse(*args[:4])))
+    elif command == "manylights":
+        print(many_lights(args[0], int(args[1])))
     elif command == "path":
         px, py, pz, tx, ty, tz, vfov = (float(a) for a in args[:7])
         width, height, out = int(args[7]), int(args[8]), args[9]

@@ -28,43 +28,125 @@ bool visible(const RenderScene& scene, const glm::vec3& origin, const LightSampl
   return !scene.tracer().occluded(origin, light.direction, 0.0f, tfar);
 }
 
-// One of the punctual lights the light tree leaves out, chosen in proportion to
-// its unshadowed contribution, so a path pays for one shadow ray (unbiased).
-glm::vec3 one_punctual_light(const RenderScene& scene, const SurfacePoint& surface, const ShadingBsdf& bsdf,
-                             const Frame& frame, const glm::vec3& origin, float u, std::uint64_t& rays) {
-  const auto& lights = scene.lights().sampled_apart();
-  constexpr std::size_t kMaxLights = 64;
-  if (lights.size() > kMaxLights) {
-    // Many lights: pick uniformly instead of weighing them all.
-    const auto index = std::min(lights.size() - 1, static_cast<std::size_t>(u * static_cast<float>(lights.size())));
-    const LightSample sample = scene.lights().sample_punctual(lights[index], surface.position);
-    if (glm::dot(sample.direction, surface.geometric_normal) <= 0.0f) return glm::vec3(0.0f);
-    const glm::vec3 f = bsdf.evaluate(frame.to_local(sample.direction)).f_cos;
-    if (max_component(f * sample.contribution) <= 0.0f || !visible(scene, origin, sample, rays)) return glm::vec3(0.0f);
-    return f * sample.contribution * static_cast<float>(lights.size());
-  }
-  std::array<glm::vec3, kMaxLights> unshadowed;
-  std::array<LightSample, kMaxLights> samples;
-  float total = 0.0f;
-  for (std::size_t i = 0; i < lights.size(); ++i) {
-    samples[i] = scene.lights().sample_punctual(lights[i], surface.position);
-    unshadowed[i] = glm::vec3(0.0f);
-    if (glm::dot(samples[i].direction, surface.geometric_normal) > 0.0f)
-      unshadowed[i] = bsdf.evaluate(frame.to_local(samples[i].direction)).f_cos * samples[i].contribution;
-    total += luminance(glm::max(unshadowed[i], glm::vec3(0.0f)));
-  }
-  if (!(total > 0.0f)) return glm::vec3(0.0f);
-  float target = u * total;
-  for (std::size_t i = 0; i < lights.size(); ++i) {
-    const float weight = luminance(glm::max(unshadowed[i], glm::vec3(0.0f)));
-    if (weight <= 0.0f) continue;
-    if (target < weight || i + 1 == lights.size()) {
-      if (!visible(scene, origin, samples[i], rays)) return glm::vec3(0.0f);
-      return unshadowed[i] * (total / weight);
+// The punctual lights sampled apart from sample_light(), each weighed by its
+// unshadowed contribution f * L at this vertex (uniformly past kMaxLights).
+class ApartLights {
+ public:
+  static constexpr std::size_t kMaxLights = 64;
+
+  ApartLights(const RenderScene& scene, const SurfacePoint& surface, const ShadingBsdf& bsdf, const Frame& frame)
+      : scene_(scene), lights_(scene.lights().sampled_apart()) {
+    if (lights_.size() > kMaxLights) return;  // many lights: chosen uniformly, weights never computed
+    for (std::size_t i = 0; i < lights_.size(); ++i) {
+      samples_[i] = scene.lights().sample_punctual(lights_[i], surface.position);
+      unshadowed_[i] = glm::vec3(0.0f);
+      if (glm::dot(samples_[i].direction, surface.geometric_normal) > 0.0f)
+        unshadowed_[i] = bsdf.evaluate(frame.to_local(samples_[i].direction)).f_cos * samples_[i].contribution;
+      total_ += luminance(glm::max(unshadowed_[i], glm::vec3(0.0f)));
     }
-    target -= weight;
   }
-  return glm::vec3(0.0f);
+  bool empty() const { return lights_.empty(); }
+  bool uniform() const { return lights_.size() > kMaxLights; }
+  // Sum of the luminance weights (0 when nothing lights the point; unknown when uniform()).
+  float total() const { return total_; }
+
+  // One light in proportion to its weight, with one shadow ray; divided by its probability.
+  glm::vec3 sample(const SurfacePoint& surface, const ShadingBsdf& bsdf, const Frame& frame, const glm::vec3& origin,
+                   float u, std::uint64_t& rays) const {
+    if (uniform()) {
+      const auto index = std::min(lights_.size() - 1, static_cast<std::size_t>(u * static_cast<float>(lights_.size())));
+      const LightSample sample = scene_.lights().sample_punctual(lights_[index], surface.position);
+      if (glm::dot(sample.direction, surface.geometric_normal) <= 0.0f) return glm::vec3(0.0f);
+      const glm::vec3 f = bsdf.evaluate(frame.to_local(sample.direction)).f_cos;
+      if (max_component(f * sample.contribution) <= 0.0f || !visible(scene_, origin, sample, rays)) return glm::vec3(0.0f);
+      return f * sample.contribution * static_cast<float>(lights_.size());
+    }
+    if (!(total_ > 0.0f)) return glm::vec3(0.0f);
+    float target = u * total_;
+    for (std::size_t i = 0; i < lights_.size(); ++i) {
+      const float weight = luminance(glm::max(unshadowed_[i], glm::vec3(0.0f)));
+      if (weight <= 0.0f) continue;
+      if (target < weight || i + 1 == lights_.size()) {
+        if (!visible(scene_, origin, samples_[i], rays)) return glm::vec3(0.0f);
+        return unshadowed_[i] * (total_ / weight);
+      }
+      target -= weight;
+    }
+    return glm::vec3(0.0f);
+  }
+
+ private:
+  const RenderScene& scene_;
+  const std::vector<PunctualLight>& lights_;
+  std::array<glm::vec3, kMaxLights> unshadowed_;
+  std::array<LightSample, kMaxLights> samples_;
+  float total_ = 0.0f;
+};
+
+// One emissive triangle or tree light from sample_light(), its choice already
+// scaled by `share` (the probability of sampling the tree at all), with MIS
+// against BSDF sampling and one shadow ray.
+glm::vec3 one_tree_light(const RenderScene& scene, const SurfacePoint& surface, const ShadingBsdf& bsdf, const Frame& frame,
+                         const glm::vec3& origin, float share, float u_select, glm::vec2 u_point, std::uint64_t& rays) {
+  const LightSample sample = scene.lights().sample_light(surface.position, surface.geometric_normal, u_select, u_point);
+  if (!(sample.pdf > 0.0f || sample.delta) || glm::dot(sample.direction, surface.geometric_normal) <= 0.0f)
+    return glm::vec3(0.0f);
+  const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sample.direction));
+  const float weight = sample.delta ? 1.0f : power_heuristic(share * sample.pdf, f.pdf);
+  if (max_component(f.f_cos * sample.contribution) <= 0.0f || !visible(scene, origin, sample, rays)) return glm::vec3(0.0f);
+  return f.f_cos * sample.contribution * (weight / share);
+}
+
+// The smallest probability either side of the tree-or-apart choice keeps when
+// both can light the point: the tree's estimate is a bound, not the truth.
+constexpr float kLeastShare = 0.1f;
+
+struct DirectLight {
+  glm::vec3 apart{0.0f};  // from the lights kept apart, divided by all probabilities
+  glm::vec3 tree{0.0f};   // from sample_light(), likewise
+  float tree_share = 1.0f;  // probability the tree was sampled at all, for the MIS of emitters hit later
+};
+
+// Next-event estimation at one vertex. Without the light tree: one punctual
+// light by its exact contribution and one emissive triangle by power, two
+// shadow rays. With it: one choice, one shadow ray, between the lights kept
+// apart (exact contributions) and the tree, weighed by its estimate times the
+// BSDF's value towards the normal (a stand-in for the unknown directions).
+DirectLight direct_light(const RenderScene& scene, const SurfacePoint& surface, const ShadingBsdf& bsdf, const Frame& frame,
+                         const glm::vec3& origin, SampleStream& rng, std::uint64_t& rays) {
+  const LightSet& lights = scene.lights();
+  const ApartLights apart(scene, surface, bsdf, frame);
+  const float u_light = rng.get_1d(Slot::light_select);
+  DirectLight result;
+  if (!lights.uses_tree()) {
+    result.apart = apart.sample(surface, bsdf, frame, origin, u_light, rays);
+    if (lights.has_sampled_lights()) {
+      const float u_select = rng.get_1d(Slot::emitter_select);
+      result.tree = one_tree_light(scene, surface, bsdf, frame, origin, 1.0f, u_select, rng.get_2d(Slot::emitter_point), rays);
+    }
+    return result;
+  }
+  float tree_weight = 0.0f;
+  if (lights.has_sampled_lights()) {
+    const float f_normal = luminance(bsdf.evaluate(glm::vec3(0.0f, 0.0f, 1.0f)).f_cos);
+    tree_weight = lights.tree().estimate(surface.position, surface.geometric_normal) * std::max(f_normal, 1e-3f);
+  }
+  if (!(tree_weight > 0.0f)) {
+    result.tree_share = 0.0f;
+  } else if (!apart.empty() && (apart.uniform() || apart.total() > 0.0f)) {
+    const float share = apart.uniform() ? 0.5f : tree_weight / (tree_weight + apart.total());
+    result.tree_share = std::clamp(share, kLeastShare, 1.0f - kLeastShare);
+  }
+  if (u_light < result.tree_share) {
+    const float u_select = rng.get_1d(Slot::emitter_select);
+    result.tree = one_tree_light(scene, surface, bsdf, frame, origin, result.tree_share, u_select,
+                                 rng.get_2d(Slot::emitter_point), rays);
+  } else {
+    const float apart_share = 1.0f - result.tree_share;
+    const float u = std::min((u_light - result.tree_share) / apart_share, 0x1.fffffep-1f);
+    result.apart = apart.sample(surface, bsdf, frame, origin, u, rays) / apart_share;
+  }
+  return result;
 }
 
 // The camera ray's first surface, or nullopt when it escapes.
@@ -95,6 +177,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
   float previous_bsdf_pdf = 0.0f;
   glm::vec3 previous_point = origin;
   glm::vec3 previous_normal(0.0f);
+  float previous_tree_share = 1.0f;  // probability that next-event estimation sampled the tree there
   const LightSet& lights = scene.lights();
   const Environment& environment = scene.environment();
 
@@ -125,8 +208,8 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     if (max_component(surface.emission) > 0.0f) {
       float weight = 1.0f;
       if (bounce > 0) {
-        const float light_pdf = lights.emissive_pdf(hit.target, hit.triangle, previous_point, previous_normal,
-                                                    surface.position, surface.geometric_normal);
+        const float light_pdf = previous_tree_share * lights.emissive_pdf(hit.target, hit.triangle, previous_point, previous_normal,
+                                                                          surface.position, surface.geometric_normal);
         weight = power_heuristic(previous_bsdf_pdf, light_pdf);
       }
       add(throughput * surface.emission * weight, bounce);
@@ -137,19 +220,9 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     const ShadingBsdf bsdf(bsdf_of(surface), frame.to_local(-direction));
     const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
 
-    add(throughput * one_punctual_light(scene, surface, bsdf, frame, point, rng.get_1d(Slot::light_select), rays), bounce);
-
-    if (lights.has_sampled_lights()) {
-      const float u_select = rng.get_1d(Slot::emitter_select);
-      const LightSample sample =
-          lights.sample_light(surface.position, surface.geometric_normal, u_select, rng.get_2d(Slot::emitter_point));
-      if ((sample.pdf > 0.0f || sample.delta) && glm::dot(sample.direction, surface.geometric_normal) > 0.0f) {
-        const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sample.direction));
-        const float weight = sample.delta ? 1.0f : power_heuristic(sample.pdf, f.pdf);
-        if (max_component(f.f_cos * sample.contribution) > 0.0f && visible(scene, point, sample, rays))
-          add(throughput * f.f_cos * sample.contribution * weight, bounce);
-      }
-    }
+    const DirectLight direct = direct_light(scene, surface, bsdf, frame, point, rng, rays);
+    add(throughput * direct.apart, bounce);  // added apart: clamping is per light sample
+    add(throughput * direct.tree, bounce);
 
     const Environment::Sample sky = environment.needs_light_sampling() ? environment.sample(rng.get_2d(Slot::environment_point))
                                                                         : Environment::Sample{};
@@ -171,6 +244,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     previous_bsdf_pdf = scattered.pdf;
     previous_point = surface.position;
     previous_normal = surface.geometric_normal;
+    previous_tree_share = direct.tree_share;
 
     if (bounce >= 2) {  // Russian roulette, keeping the estimate unbiased
       const float survive = std::min(0.95f, max_component(throughput));

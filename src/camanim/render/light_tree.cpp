@@ -16,6 +16,7 @@ constexpr float kSnorm = 32767.0f;
 constexpr float kInvSnorm = 1.0f / 32767.0f;
 constexpr float kOneMinusEpsilon = 0x1.fffffep-1f;
 constexpr std::uint32_t kNoSlot = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kNoNode = std::numeric_limits<std::uint32_t>::max();
 // Descent records one bit per level; past this depth splits are by count, halving each time.
 constexpr int kBalancedFromDepth = 32;
 // A cluster at most this fraction of the whole tree's diagonal across may be a leaf of several lights.
@@ -303,28 +304,41 @@ float LightTree::importance(const Node& node, const glm::vec3& point, const glm:
   return node.intensity * cos_emit * cos_receive / distance2;
 }
 
-LightTree::Choice LightTree::sample(const glm::vec3& point, const glm::vec3& normal, float u) const {
-  if (nodes_.empty()) return {};
+// The one descent both sample() and pmf() make: at every interior node `turn`
+// gets the probability of the left child and says whether to go right. Returns
+// the leaf reached with the product of the chosen branches' probabilities in
+// `pmf`, or kNoNode where both children of a node are bounded by zero.
+template <typename Turn>
+std::uint32_t LightTree::descend(const glm::vec3& point, const glm::vec3& normal, float& pmf, Turn&& turn) const {
   std::uint32_t index = 0;
-  float pmf = 1.0f;
+  pmf = 1.0f;
   while ((nodes_[index].leaf & ~kTwoSided) == 0) {
     const std::uint32_t first = nodes_[index].index;
     const float left = importance(nodes_[first], point, normal);
     const float right = importance(nodes_[first + 1], point, normal);
     const float total = left + right;
-    if (!(total > 0.0f)) return {};
+    if (!(total > 0.0f)) return kNoNode;
     const float p_left = left / total;
-    // One number for the whole descent: rescale the part of [0, 1) that was chosen.
+    const bool go_right = turn(p_left);
+    pmf *= go_right ? 1.0f - p_left : p_left;
+    index = first + (go_right ? 1u : 0u);
+  }
+  return index;
+}
+
+LightTree::Choice LightTree::sample(const glm::vec3& point, const glm::vec3& normal, float u) const {
+  if (nodes_.empty()) return {};
+  float pmf = 1.0f;
+  // One number for the whole descent: rescale the part of [0, 1) that was chosen.
+  const std::uint32_t index = descend(point, normal, pmf, [&u](float p_left) {
     if (u < p_left) {
       u = std::min(u / p_left, kOneMinusEpsilon);
-      pmf *= p_left;
-      index = first;
-    } else {
-      u = std::min((u - p_left) / (1.0f - p_left), kOneMinusEpsilon);
-      pmf *= 1.0f - p_left;
-      index = first + 1;
+      return false;
     }
-  }
+    u = std::min((u - p_left) / (1.0f - p_left), kOneMinusEpsilon);
+    return true;
+  });
+  if (index == kNoNode) return {};
   const Node& leaf = nodes_[index];
   const std::uint32_t count = leaf.leaf & ~kTwoSided;
   for (std::uint32_t k = 0; k < count; ++k) {
@@ -338,25 +352,39 @@ LightTree::Choice LightTree::sample(const glm::vec3& point, const glm::vec3& nor
 float LightTree::pmf(const glm::vec3& point, const glm::vec3& normal, std::uint32_t light) const {
   if (light >= light_slot_.size() || light_slot_[light] == kNoSlot) return 0.0f;
   std::uint64_t trail = light_trail_[light];
-  std::uint32_t index = 0;
   float pmf = 1.0f;
-  while ((nodes_[index].leaf & ~kTwoSided) == 0) {
-    const std::uint32_t first = nodes_[index].index;
-    const float left = importance(nodes_[first], point, normal);
-    const float right = importance(nodes_[first + 1], point, normal);
-    const float total = left + right;
-    if (!(total > 0.0f)) return 0.0f;
-    const float p_left = left / total;
-    if (trail & 1u) {
-      pmf *= 1.0f - p_left;
-      index = first + 1;
-    } else {
-      pmf *= p_left;
-      index = first;
-    }
+  const std::uint32_t index = descend(point, normal, pmf, [&trail](float) {
+    const bool go_right = (trail & 1u) != 0;
     trail >>= 1;
+    return go_right;
+  });
+  return index == kNoNode ? 0.0f : pmf * slot_pmf_[light_slot_[light]];
+}
+
+float LightTree::estimate(const glm::vec3& point, const glm::vec3& normal) const {
+  if (nodes_.empty()) return 0.0f;
+  // The nodes kEstimateDepth levels down (or leaves above that) cover every
+  // light once; their bounds summed are much tighter than the root's alone.
+  std::array<std::uint32_t, 2 * (1u << kEstimateDepth)> stack{};
+  std::array<int, stack.size()> depth{};
+  std::size_t size = 1;
+  float sum = 0.0f;
+  while (size > 0) {
+    --size;
+    const std::uint32_t index = stack[size];
+    const Node& node = nodes_[index];
+    if ((node.leaf & ~kTwoSided) != 0 || depth[size] == kEstimateDepth) {
+      sum += importance(node, point, normal);
+      continue;
+    }
+    const int next = depth[size] + 1;
+    stack[size] = node.index;
+    depth[size] = next;
+    stack[size + 1] = node.index + 1;
+    depth[size + 1] = next;
+    size += 2;
   }
-  return pmf * slot_pmf_[light_slot_[light]];
+  return sum;
 }
 
 }  // namespace camanim::render

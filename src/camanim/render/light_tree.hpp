@@ -8,9 +8,9 @@
 // Descent is built to be cheap: 32-byte nodes with both children side by side
 // in one cache line, cone sines precomputed, small clusters (a few lights close
 // together) as leaves chosen from by intensity, and one random number rescaled
-// at every level. The probability of
-// any light for any point is recomputed exactly by pmf() (for MIS), and is a
-// pure function of its inputs, so sampling stays deterministic.
+// at every level. The probability of any light for any point is recomputed
+// exactly by pmf() (for MIS) along the same descent, and is a pure function of
+// its inputs, so sampling stays deterministic.
 #pragma once
 
 #include <cstdint>
@@ -52,6 +52,12 @@ class LightTree {
   // The probability that sample() returns `light` for this receiver.
   float pmf(const glm::vec3& point, const glm::vec3& normal, std::uint32_t light) const;
 
+  // A cheap estimate of how much light all the lights together send this receiver
+  // (intensity x orientation / distance^2, like importance()), summed over the
+  // nodes a few levels below the root. Where it is 0, sample() can choose nothing.
+  // Used to weigh the tree against other lights in one choice.
+  float estimate(const glm::vec3& point, const glm::vec3& normal) const;
+
   // Bound used for a node, exposed for tests: at least what any of its lights can send.
   float importance(std::uint32_t node, const glm::vec3& point, const glm::vec3& normal) const;
 
@@ -69,7 +75,11 @@ class LightTree {
   static_assert(sizeof(Node) == 32);
   static constexpr std::uint16_t kTwoSided = 0x8000;
 
+  static constexpr int kEstimateDepth = 3;  // estimate() sums at most 2^3 nodes
+
   struct Build;
+  template <typename Turn>
+  std::uint32_t descend(const glm::vec3& point, const glm::vec3& normal, float& pmf, Turn&& turn) const;
   float importance(const Node& node, const glm::vec3& point, const glm::vec3& normal) const;
 
   std::vector<Node> nodes_;                 // nodes_[0] is the root (alone in its pair)

@@ -10,7 +10,9 @@
 namespace camanim::render {
 
 namespace {
-constexpr bool kPunctualInTree = true;
+// Up to this many point and spot lights are weighed exactly, one by one, against
+// the tree (the integrator's one_light()); more go into the tree.
+constexpr std::size_t kMostExactPunctual = 16;
 }  // namespace
 
 std::uint64_t LightSet::key(const HitTarget& target, std::uint32_t triangle) {
@@ -96,12 +98,16 @@ void LightSet::build_tree() {
     light.two_sided = triangle.double_sided;
     bounds.push_back(light);
   }
-  // Point and spot lights join the tree (kPunctualInTree): on the colonnade that measured
-  // better at equal time than keeping them apart for one_punctual_light(), which weighs
-  // each by its exact unshadowed contribution but costs a second shadow ray per bounce.
+  // A handful of point and spot lights stay apart, where the integrator weighs each
+  // by its exact unshadowed contribution (BSDF included) in the same one-sample
+  // choice as the tree: on the colonnade, whose 8 point lights carry about a third
+  // of the light, that beat the tree's bounds. Many go into the tree.
+  const auto local = std::count_if(punctual_.begin(), punctual_.end(),
+                                   [](const PunctualLight& light) { return light.type != LightType::directional; });
+  const bool punctual_in_tree = static_cast<std::size_t>(local) > kMostExactPunctual;
   for (std::uint32_t i = 0; i < punctual_.size(); ++i) {
     const PunctualLight& punctual = punctual_[i];
-    if (!kPunctualInTree || punctual.type == LightType::directional) {
+    if (!punctual_in_tree || punctual.type == LightType::directional) {
       apart_.push_back(punctual);
       continue;
     }

@@ -1,7 +1,8 @@
 // The scene's lights in world space: KHR_lights_punctual (plus a default sun
 // when the scene has no light at all) and emissive triangles. The path
-// integrator picks one emissive triangle, point or spot light per vertex from
-// a light tree (light_tree.hpp); directional lights are sampled apart.
+// integrator picks one light per vertex: with the light tree (light_tree.hpp) in
+// one choice among the tree (emissive triangles, and point and spot lights when
+// there are many) and the lights kept apart, weighed by their exact contribution.
 #pragma once
 
 #include <cstdint>
@@ -43,11 +44,13 @@ class LightSet {
   const SceneGeometry& geometry() const { return *geometry_; }
   const std::vector<PunctualLight>& punctual() const { return punctual_; }
   bool has_emissive() const { return !emissive_.empty(); }
-  // Lights the path integrator samples apart from sample_light(): the
-  // directional ones with a light tree, every punctual light without one.
+  // Lights the path integrator samples apart from sample_light(): with a light
+  // tree the directional ones and a handful of point and spot lights, without one
+  // every punctual light.
   const std::vector<PunctualLight>& sampled_apart() const { return apart_; }
   // Whether sample_light() has anything to choose from.
   bool has_sampled_lights() const { return use_tree_ ? !tree_.empty() : has_emissive(); }
+  bool uses_tree() const { return use_tree_; }
   const LightTree& tree() const { return tree_; }
 
   // One light for a receiver at `point` facing `normal`: from the light tree (an
