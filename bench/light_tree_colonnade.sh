@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# The light tree against power sampling on scenes/colonnade.glb: the path
-# integrator with and without --light-tree, side by side in one run, at equal
-# spp. Each side renders twice with different seeds; half the relative MSE
-# between its two renders is its own relative MSE (both are unbiased), so no
-# reference frame is needed. Error at equal time is then the ratio of the
-# efficiencies 1 / (seconds x relMSE).
+# The light tree against power sampling: the path integrator with and without
+# --light-tree, side by side in one run, at equal spp, on scenes/colonnade.glb
+# (or --scene/--path, e.g. the many-light hall of `scene_tools.py manylights`).
+# Each side renders twice with different seeds; half the relative MSE between
+# its two renders is its own relative MSE (both are unbiased), so no reference
+# frame is needed. Time is the process's user + system CPU seconds less those of
+# a tiny render of the same scene (load and BVH build), so that other work on a
+# shared machine slows both sides' wall clocks without moving the figure. Error
+# at equal time is the ratio of the efficiencies 1 / (CPU seconds x relMSE).
 #
-#   bench/light_tree_colonnade.sh [--build DIR] [--resolution WxH] [--spp N] [--frames "0 144"] [--threads N] [--work DIR]
+#   bench/light_tree_colonnade.sh [--build DIR] [--resolution WxH] [--spp N] [--frames "0 144"] [--threads N]
+#                                 [--scene FILE.glb] [--path FILE.json] [--work DIR] [-- extra render options]
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -16,6 +20,9 @@ spp=8
 frames="0 144"
 threads=2
 work=/tmp/camanim-bench/light-tree
+scene="$bench_root/scenes/colonnade.glb"
+path="$bench_root/paths/flythrough.json"
+extra=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --build) build="$2"; shift 2 ;;
@@ -23,8 +30,11 @@ while [[ $# -gt 0 ]]; do
     --spp) spp="$2"; shift 2 ;;
     --frames) frames="$2"; shift 2 ;;
     --threads) threads="$2"; shift 2 ;;
+    --scene) scene="$2"; shift 2 ;;
+    --path) path="$2"; shift 2 ;;
     --work) work="$2"; shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    --) shift; extra=("$@"); break ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     *) echo "light_tree_colonnade.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -33,30 +43,35 @@ camanim="$build/src/app/camanim"
 [[ -x "$camanim" ]] || { echo "light_tree_colonnade.sh: build $camanim first" >&2; exit 2; }
 mkdir -p "$work"
 
-render() {  # out frame seed [extra...]
-  local out frame=$2 seed=$3 result
-  out=$1; shift 3
-  result=$("$camanim" render "$bench_root/scenes/colonnade.glb" "$bench_root/paths/flythrough.json" -o "${out}_####.exr" \
-           --frames "$frame" --integrator path --spp "$spp" --resolution "$resolution" --threads "$threads" \
-           --seed "$seed" --overwrite "$@" 2>&1) || { echo "$result" | tail -5 >&2; exit 3; }
-  sed -n 's/.*(\([0-9.]*\) s\/frame.*/\1/p' <<<"$result" | tail -1
+cpu_seconds() {  # out frame seed resolution spp [render options...] -> user + system CPU seconds
+  local out=$1 frame=$2 seed=$3 res=$4 samples=$5 log="$work/time.log"
+  shift 5
+  /usr/bin/time -f '%U %S' -o "$log" "$camanim" render "$scene" "$path" -o "${out}_####.exr" \
+    --frames "$frame" --integrator path --spp "$samples" --resolution "$res" --threads "$threads" \
+    --seed "$seed" --overwrite "${extra[@]}" "$@" >"$work/render.log" 2>&1 || { tail -5 "$work/render.log" >&2; exit 3; }
+  awk '{ print $1 + $2 }' "$log"
 }
 
-echo "colonnade, flythrough frames $frames, ${resolution}, $spp spp, 4 bounces, $threads threads"
+first=${frames%% *}
+fixed_tree=$(cpu_seconds "$work/fixed_tree" "$first" 1 16x9 1 --light-tree)
+fixed_power=$(cpu_seconds "$work/fixed_power" "$first" 1 16x9 1)
+echo "$(basename "$scene"), frames $frames, ${resolution}, $spp spp, $threads threads, ${extra[*]:-default options}"
 echo "load      $(uptime | sed 's/.*load average/load average/')"
-echo "| frame | tree s/frame | power s/frame | tree relMSE | power relMSE | time ratio | error ratio at equal spp | efficiency ratio (error at equal time, power / tree) |"
+echo "set-up CPU s (subtracted): tree $fixed_tree, power $fixed_power"
+echo "| frame | tree CPU s | power CPU s | tree relMSE | power relMSE | time ratio (tree / power) | error ratio at equal spp (power / tree) | error ratio at equal time (power / tree) |"
 echo "|---|---|---|---|---|---|---|---|"
 for frame in $frames; do
   f=$(printf '%04d' "$frame")
   # Interleaved, so that a change in the machine's load hits both sides alike.
-  t1=$(render "$work/tree_a" "$frame" 1 --light-tree)
-  p1=$(render "$work/power_a" "$frame" 1)
-  t2=$(render "$work/tree_b" "$frame" 2 --light-tree)
-  p2=$(render "$work/power_b" "$frame" 2)
+  t1=$(cpu_seconds "$work/tree_a" "$frame" 1 "$resolution" "$spp" --light-tree)
+  p1=$(cpu_seconds "$work/power_a" "$frame" 1 "$resolution" "$spp")
+  t2=$(cpu_seconds "$work/tree_b" "$frame" 2 "$resolution" "$spp" --light-tree)
+  p2=$(cpu_seconds "$work/power_b" "$frame" 2 "$resolution" "$spp")
   read -r tree_err power_err < <(/usr/bin/python3 "$here/scene_tools.py" seedmse "$work/tree_a_$f.exr" "$work/tree_b_$f.exr" \
                                    "$work/power_a_$f.exr" "$work/power_b_$f.exr")
-  awk -v f="$frame" -v t1="$t1" -v t2="$t2" -v p1="$p1" -v p2="$p2" -v te="$tree_err" -v pe="$power_err" 'BEGIN{
-    t = (t1 + t2) / 2; p = (p1 + p2) / 2
-    printf "| %s | %.2f | %.2f | %.5f | %.5f | %.2f | %.2fx | %.2fx |\n", f, t, p, te, pe, t / p, pe / te, (p * pe) / (t * te) }'
+  awk -v f="$frame" -v t1="$t1" -v t2="$t2" -v p1="$p1" -v p2="$p2" -v ft="$fixed_tree" -v fp="$fixed_power" \
+      -v te="$tree_err" -v pe="$power_err" 'BEGIN{
+    t = (t1 + t2) / 2 - ft; p = (p1 + p2) / 2 - fp
+    printf "| %s | %.1f | %.1f | %.5f | %.5f | %.2f | %.2fx | %.2fx |\n", f, t, p, te, pe, t / p, pe / te, (p * pe) / (t * te) }'
 done
 echo "load after: $(uptime | sed 's/.*load average/load average/')"

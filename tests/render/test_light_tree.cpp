@@ -1,9 +1,13 @@
 // The light tree: a proper distribution over the lights for every receiver, that
-// sample() and pmf() agree on, that never picks what cannot light the point,
-// and that an image rendered with it converges to the power-sampled one.
+// sample() and pmf() agree on, whose node bounds hold what their lights send,
+// that never misses a light that can light the point, whose estimates agree with
+// power sampling's, and that renders the power-sampled image, deterministically.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -12,6 +16,7 @@
 #include "camanim/render/light_tree.hpp"
 #include "camanim/render/renderer.hpp"
 #include "camanim/render/sampling.hpp"
+#include "camanim/scene/gltf_loader.hpp"
 #include "test_scenes.hpp"
 
 using namespace camanim;
@@ -143,6 +148,138 @@ TEST_CASE("light tree: clusters behind the receiver or facing away from it are n
   }
 }
 
+TEST_CASE("light tree: pmf() sums to one over the lights for a receiver that all of them reach", "[unit]") {
+  // Omnidirectional point lights above a floor point facing up: no cluster's bound
+  // is zero, so every descent ends at a light.
+  std::vector<LightBounds> lights;
+  Pcg32 rng(5, 9);
+  for (int i = 0; i < 200; ++i) {
+    LightBounds light;
+    light.lower = light.upper = glm::vec3(20.0f * rng.next_float() - 10.0f, 0.5f + 5.0f * rng.next_float(), 20.0f * rng.next_float() - 10.0f);
+    light.cos_theta_o = -1.0f;
+    light.intensity = 0.1f + 10.0f * rng.next_float();
+    lights.push_back(light);
+  }
+  const LightTree tree(lights);
+  for (const glm::vec3 point : {glm::vec3(0.0f), glm::vec3(9.0f, 0.0f, -9.0f), glm::vec3(-3.0f, 0.2f, 4.0f)}) {
+    double sum = 0.0;
+    for (std::uint32_t i = 0; i < lights.size(); ++i) sum += tree.pmf(point, glm::vec3(0.0f, 1.0f, 0.0f), i);
+    REQUIRE(sum == Approx(1.0).epsilon(1e-4));
+    REQUIRE(tree.estimate(point, glm::vec3(0.0f, 1.0f, 0.0f)) > 0.0f);
+  }
+}
+
+TEST_CASE("light tree: a light's bound holds what it sends, and no light that reaches a receiver has probability 0",
+          "[unit]") {
+  const std::vector<LightBounds> lights = random_lights(120);
+  const LightTree tree(lights);
+  Pcg32 rng(13, 17);
+  int checked = 0;
+  for (std::uint32_t i = 0; i < lights.size(); ++i) {
+    const LightBounds& light = lights[i];
+    const LightTree alone(std::span<const LightBounds>(&light, 1));  // the root is the light's own leaf
+    const glm::vec3 centre = 0.5f * (light.lower + light.upper);
+    const float radius = 0.5f * glm::length(light.upper - light.lower);
+    for (int r = 0; r < 20; ++r) {
+      const glm::vec3 point = 24.0f * glm::vec3(rng.next_float(), rng.next_float(), rng.next_float()) - 12.0f;
+      const glm::vec3 normal = sample_sphere(rng.next_2d());
+      if (glm::length(point - centre) < 2.0f * radius + 0.01f) continue;
+      // The angular part of what the light sends from a point of its box to the
+      // receiver: intensity x emission cosine (or spot/omni factor) x receiving cosine.
+      // The node's importance times the squared distance to its centre must hold it.
+      float most = 0.0f;
+      for (int k = 0; k < 16; ++k) {
+        const glm::vec3 on = light.lower + (light.upper - light.lower) * glm::vec3(rng.next_float(), rng.next_float(), rng.next_float());
+        const glm::vec3 w = glm::normalize(point - on);
+        const float receive = -glm::dot(normal, w);
+        float emit = 1.0f;
+        if (light.cos_theta_o > -1.0f) {
+          const float cos_w = light.two_sided ? std::abs(glm::dot(light.axis, w)) : glm::dot(light.axis, w);
+          if (light.cos_theta_o >= 1.0f) emit = std::max(0.0f, cos_w);  // a diffuse emitter
+          else {  // a spot light: glTF's falloff from the inner cone (theta_o) to the outer (theta_o + theta_e)
+            const float cos_outer = std::cos(std::acos(light.cos_theta_o) + std::acos(light.cos_theta_e));
+            const float t = std::clamp((cos_w - cos_outer) / (light.cos_theta_o - cos_outer), 0.0f, 1.0f);
+            emit = t * t;
+          }
+        }
+        most = std::max(most, light.intensity * emit * std::max(0.0f, receive));
+      }
+      const float bound = alone.importance(0, point, normal) * glm::dot(point - centre, point - centre);
+      INFO("light " << i << " (kind " << i % 4 << ")");
+      REQUIRE(bound >= most * (1.0f - 1e-3f) - 1e-6f);
+      if (most > 0.0f) {
+        REQUIRE(tree.pmf(point, normal, i) > 0.0f);
+        ++checked;
+      }
+    }
+  }
+  REQUIRE(checked > 500);
+}
+
+TEST_CASE("light tree: irradiance estimated with the tree agrees with power sampling (statistical)", "[unit]") {
+  // 60 small emissive squares (two triangles each) over a receiver; irradiance
+  // E = sum over triangles of the integral of L cos_light cos_receiver / d^2 dA,
+  // estimated with N samples picked by the tree and by power. Both are unbiased:
+  // their means must agree within 4 standard errors of the difference (a false
+  // failure about once in 16,000 runs; the seeds are fixed, so it is reproducible).
+  struct Emitter {
+    glm::vec3 p0, p1, p2;
+    float radiance;
+  };
+  std::vector<Emitter> emitters;
+  std::vector<LightBounds> bounds;
+  Pcg32 rng(21, 23);
+  for (int i = 0; i < 60; ++i) {
+    const glm::vec3 corner(8.0f * rng.next_float() - 4.0f, 1.0f + 2.0f * rng.next_float(), 8.0f * rng.next_float() - 4.0f);
+    const float radiance = 1.0f + 9.0f * rng.next_float();
+    const glm::vec3 dx(0.3f, 0.0f, 0.0f), dz(0.0f, 0.0f, 0.3f);
+    emitters.push_back({corner, corner + dx, corner + dx + dz, radiance});  // both face -Y
+    emitters.push_back({corner, corner + dx + dz, corner + dz, radiance});
+  }
+  std::vector<double> cdf{0.0};
+  for (const Emitter& e : emitters) {
+    LightBounds light;
+    light.lower = glm::min(e.p0, glm::min(e.p1, e.p2));
+    light.upper = glm::max(e.p0, glm::max(e.p1, e.p2));
+    light.axis = glm::vec3(0.0f, -1.0f, 0.0f);
+    light.intensity = e.radiance * 0.045f;  // radiance x area
+    bounds.push_back(light);
+    cdf.push_back(cdf.back() + light.intensity);
+  }
+  const LightTree tree(bounds);
+  const glm::vec3 point(0.5f, 0.0f, -0.5f), normal(0.0f, 1.0f, 0.0f);
+  const auto estimate = [&](const Emitter& e, float pmf, glm::vec2 u) {
+    const glm::vec2 b = sample_triangle(u);
+    const glm::vec3 on = (1.0f - b.x - b.y) * e.p0 + b.x * e.p1 + b.y * e.p2;
+    const glm::vec3 to = on - point;
+    const float d2 = glm::dot(to, to);
+    const glm::vec3 w = to / std::sqrt(d2);
+    const float cos_light = w.y, cos_receiver = glm::dot(normal, w);  // the light faces -Y
+    if (cos_light <= 0.0f || cos_receiver <= 0.0f) return 0.0;
+    return static_cast<double>(e.radiance * cos_light * cos_receiver / d2 * 0.045f / pmf);
+  };
+  constexpr int kSamples = 200000;
+  double tree_sum = 0.0, tree_sq = 0.0, power_sum = 0.0, power_sq = 0.0;
+  for (int k = 0; k < kSamples; ++k) {
+    const LightTree::Choice choice = tree.sample(point, normal, rng.next_float());
+    const double t = choice.pmf > 0.0f ? estimate(emitters[choice.light], choice.pmf, rng.next_2d()) : 0.0;
+    tree_sum += t;
+    tree_sq += t * t;
+    const double u = rng.next_float() * cdf.back();
+    const auto index = static_cast<std::size_t>(std::upper_bound(cdf.begin() + 1, cdf.end(), u) - cdf.begin() - 1);
+    const double p = estimate(emitters[index], static_cast<float>((cdf[index + 1] - cdf[index]) / cdf.back()), rng.next_2d());
+    power_sum += p;
+    power_sq += p * p;
+  }
+  const double tree_mean = tree_sum / kSamples, power_mean = power_sum / kSamples;
+  const double tree_var = tree_sq / kSamples - tree_mean * tree_mean;
+  const double power_var = power_sq / kSamples - power_mean * power_mean;
+  const double standard_error = std::sqrt((tree_var + power_var) / kSamples);
+  REQUIRE(power_mean > 0.1);
+  REQUIRE(std::abs(tree_mean - power_mean) < 4.0 * standard_error);
+  REQUIRE(tree_var < power_var);  // and the tree is the better estimator here
+}
+
 TEST_CASE("render: the light tree converges to the image of power sampling", "[render]") {
   // A grey floor lit by a row of small emissive spheres at different heights and a point light.
   Scene scene;
@@ -207,4 +344,35 @@ TEST_CASE("render: the light tree converges to the image of power sampling", "[r
   const double tree = mean_of(true);
   REQUIRE(power > 0.05);
   REQUIRE(tree == Approx(power).epsilon(0.03));
+}
+
+TEST_CASE("render: with the light tree, pixels are identical for 1 and 2 threads, and render_pixel reproduces them",
+          "[render][determinism]") {
+  const Scene scene = load_gltf(std::string(CAMANIM_SOURCE_DIR) + "/scenes/colonnade.glb");
+  RenderSettings settings;
+  settings.spp = 2;
+  settings.lighting.light_tree = true;
+  const RenderScene render_scene(scene, settings.lighting);
+  CameraPose pose;
+  pose.position = {0.0, 2.0, -8.0};
+  pose.rotation = look_at_rotation(pose.position, {0.0, 1.2, -15.5}, {0, 1, 0}, 0.0);  // the braziers and lanterns
+  pose.vfov_degrees = 50.0;
+  const FrameCamera camera = make_frame_camera(pose, 64, 36);
+  FrameBuffer one, two;
+  {
+    const ThreadLimit limit(1);
+    one = render_frame(render_scene, camera, settings, 3);
+  }
+  {
+    const ThreadLimit limit(2);
+    two = render_frame(render_scene, camera, settings, 3);
+  }
+  REQUIRE(one.rgba.size() == two.rgba.size());
+  REQUIRE(std::memcmp(one.rgba.data(), two.rgba.data(), one.rgba.size() * sizeof(float)) == 0);
+  for (const auto& [x, y] : {std::pair{0, 0}, std::pair{31, 20}, std::pair{63, 35}}) {
+    const glm::vec4 pixel = render_pixel(render_scene, camera, settings, 3, x, y);
+    const std::size_t index = (static_cast<std::size_t>(y) * 64 + static_cast<std::size_t>(x)) * 4;
+    REQUIRE(pixel.r == one.rgba[index]);
+    REQUIRE(pixel.g == one.rgba[index + 1]);
+  }
 }
