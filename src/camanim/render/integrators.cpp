@@ -126,16 +126,14 @@ DirectLight direct_light(const RenderScene& scene, const SurfacePoint& surface, 
     }
     return result;
   }
-  float tree_weight = 0.0f;
-  if (lights.has_sampled_lights()) {
-    const float f_normal = luminance(bsdf.evaluate(glm::vec3(0.0f, 0.0f, 1.0f)).f_cos);
-    tree_weight = lights.tree().estimate(surface.position, surface.geometric_normal) * std::max(f_normal, 1e-3f);
-  }
-  if (!(tree_weight > 0.0f)) {
+  const bool apart_lights = !apart.empty() && (apart.uniform() || apart.total() > 0.0f);
+  if (!lights.has_sampled_lights()) {
     result.tree_share = 0.0f;
-  } else if (!apart.empty() && (apart.uniform() || apart.total() > 0.0f)) {
+  } else if (apart_lights) {  // the estimate is needed only to weigh the tree against other lights
+    const float f_normal = luminance(bsdf.evaluate(glm::vec3(0.0f, 0.0f, 1.0f)).f_cos);
+    const float tree_weight = lights.tree().estimate(surface.position, surface.geometric_normal) * std::max(f_normal, 1e-3f);
     const float share = apart.uniform() ? 0.5f : tree_weight / (tree_weight + apart.total());
-    result.tree_share = std::clamp(share, kLeastShare, 1.0f - kLeastShare);
+    result.tree_share = tree_weight > 0.0f ? std::clamp(share, kLeastShare, 1.0f - kLeastShare) : 0.0f;
   }
   if (u_light < result.tree_share) {
     const float u_select = rng.get_1d(Slot::emitter_select);
