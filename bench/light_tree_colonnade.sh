@@ -10,7 +10,9 @@
 # at equal time is the ratio of the efficiencies 1 / (CPU seconds x relMSE).
 #
 #   bench/light_tree_colonnade.sh [--build DIR] [--resolution WxH] [--spp N] [--frames "0 144"] [--threads N]
-#                                 [--scene FILE.glb] [--path FILE.json] [--work DIR] [-- extra render options]
+#                                 [--scene FILE.glb --path FILE.json | --many-lights N] [--work DIR] [-- render options]
+# --many-lights N writes the hall of N panels (scene_tools.py manylights) and a still
+# view of it into the work folder and renders it with a black environment.
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -23,6 +25,7 @@ work=/tmp/camanim-bench/light-tree
 scene="$bench_root/scenes/colonnade.glb"
 path="$bench_root/paths/flythrough.json"
 extra=()
+many=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --build) build="$2"; shift 2 ;;
@@ -32,9 +35,10 @@ while [[ $# -gt 0 ]]; do
     --threads) threads="$2"; shift 2 ;;
     --scene) scene="$2"; shift 2 ;;
     --path) path="$2"; shift 2 ;;
+    --many-lights) many="$2"; shift 2 ;;
     --work) work="$2"; shift 2 ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "light_tree_colonnade.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -42,6 +46,14 @@ done
 camanim="$build/src/app/camanim"
 [[ -x "$camanim" ]] || { echo "light_tree_colonnade.sh: build $camanim first" >&2; exit 2; }
 mkdir -p "$work"
+if [[ -n "$many" ]]; then
+  scene="$work/many_lights_$many.gltf"
+  path="$work/many_lights_view.json"
+  /usr/bin/python3 "$here/scene_tools.py" manylights "$scene" "$many" >/dev/null
+  /usr/bin/python3 "$here/scene_tools.py" path 0 1.7 -19 0 0.6 0 60 1280 720 "$path"
+  frames=0
+  extra=(--environment constant --environment-color 0,0,0 "${extra[@]}")
+fi
 
 cpu_seconds() {  # out frame seed resolution spp [render options...] -> user + system CPU seconds
   local out=$1 frame=$2 seed=$3 res=$4 samples=$5 log="$work/time.log"

@@ -6,6 +6,8 @@
 #   scene_tools.py path PX PY PZ TX TY TZ VFOV W H OUT.json -> a still camanim camera path
 #   scene_tools.py seedmse A1 A2 B1 B2   -> relative MSE of A and of B, from two seeds each
 #   scene_tools.py manylights OUT.gltf N -> a 40 m hall floor under N small emissive panels and pillars
+#   scene_tools.py keeplights IN.glb OUT.glb sun,points,lanterns,braziers,strips
+#                                        -> the colonnade with only the named lights on (the sky stays)
 #
 # Relative MSE is mean((x - r)^2 / (r^2 + 0.01)) over the pixels' RGB channels, the
 # figure Rousselle et al. and the denoising literature use; 0.01 keeps black pixels finite.
@@ -173,6 +175,28 @@ def many_lights(out, count):
     return lights
 
 
+def keep_lights(source, target, keep):
+    """Copies a GLB, zeroing the punctual lights and the colonnade's emissive
+    materials not named in `keep` (directional lights are "sun", point and spot
+    lights "points"), to measure what each kind of light contributes."""
+    with open(source, "rb") as f:
+        data = f.read()
+    length = struct.unpack("<I", data[12:16])[0]
+    gltf, rest = json.loads(data[20:20 + length]), data[20 + length:]
+    for light in gltf.get("extensions", {}).get("KHR_lights_punctual", {}).get("lights", []):
+        if ("sun" if light["type"] == "directional" else "points") not in keep:
+            light["intensity"] = 0.0
+    groups = {"lantern_glow": "lanterns", "brazier_flame": "braziers", "glow_strip": "strips"}
+    for material in gltf.get("materials", []):
+        if material.get("name") in groups and groups[material["name"]] not in keep:
+            material["emissiveFactor"] = [0.0, 0.0, 0.0]
+    text = json.dumps(gltf, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    header = struct.pack("<III", 0x46546C67, 2, 20 + len(text) + len(rest)) + struct.pack("<II", len(text), 0x4E4F534A)
+    with open(target, "wb") as f:
+        f.write(header + text + rest)
+
+
 def main():
     command, args = sys.argv[1], sys.argv[2:]
     if command == "camera":
@@ -181,6 +205,8 @@ def main():
         print(f"{relmse(args[0], args[1]):.6g}")
     elif command == "seedmse":
         print(" ".join(f"{v:.6g}" for v in seed_mse(*args[:4])))
+    elif command == "keeplights":
+        keep_lights(args[0], args[1], set(args[2].split(",")))
     elif command == "manylights":
         print(many_lights(args[0], int(args[1])))
     elif command == "path":

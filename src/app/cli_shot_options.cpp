@@ -135,8 +135,9 @@ void add_shot_options(CLI::App* command, ShotOptions& options) {
   command->add_option("--environment-rotation", shot.settings.lighting.environment.rotation_degrees, "Degrees about +Y");
   command->add_flag("!--no-default-sun", shot.settings.lighting.default_sun, "Do not add a sun to scenes without lights");
   command->add_flag("--light-tree", shot.settings.lighting.light_tree,
-                    "Path: pick lights with a light tree (power, distance, orientation) instead of emissive "
-                    "triangles by power; experimental, see docs/rendering.md");
+                    "Path: one light per bounce, from a light tree over the emitters (power, distance, orientation) "
+                    "or the punctual lights by contribution, instead of an emissive triangle by power plus a punctual "
+                    "light; pays with many emitters, see docs/rendering.md");
   command->add_option("--clamp", shot.settings.clamp_indirect, "Largest indirect contribution per path, as in Cycles (0 = off)")
       ->capture_default_str();
   command->add_option("--ao-distance", shot.settings.ao_distance, "Occlusion reach in scene units (default 10% of the scene)");
