@@ -358,15 +358,13 @@ TEST_CASE("render: with the light tree, pixels are identical for 1 and 2 threads
   pose.rotation = look_at_rotation(pose.position, {0.0, 1.2, -15.5}, {0, 1, 0}, 0.0);  // the braziers and lanterns
   pose.vfov_degrees = 50.0;
   const FrameCamera camera = make_frame_camera(pose, 64, 36);
-  FrameBuffer one, two;
-  {
-    const ThreadLimit limit(1);
-    one = render_frame(render_scene, camera, settings, 3);
+  std::vector<FrameBuffer> frames;
+  for (const int threads : {1, 2}) {
+    const ThreadLimit limit(threads);
+    frames.push_back(render_frame(render_scene, camera, settings, 3));
   }
-  {
-    const ThreadLimit limit(2);
-    two = render_frame(render_scene, camera, settings, 3);
-  }
+  const FrameBuffer& one = frames[0];
+  const FrameBuffer& two = frames[1];
   REQUIRE(one.rgba.size() == two.rgba.size());
   REQUIRE(std::memcmp(one.rgba.data(), two.rgba.data(), one.rgba.size() * sizeof(float)) == 0);
   for (const auto& [x, y] : {std::pair{0, 0}, std::pair{31, 20}, std::pair{63, 35}}) {
