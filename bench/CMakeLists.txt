@@ -17,3 +17,10 @@ if(CAMANIM_RENDERING)
   target_compile_features(denoise_quality PRIVATE cxx_std_20)
   target_link_libraries(denoise_quality PRIVATE camanim_core CLI11::CLI11 camanim_warnings)
 endif()
+
+# texture_filters: camanim's mip pyramid against OpenImageIO's TextureSystem (docs/rendering.md).
+if(CAMANIM_RENDERING)
+  add_executable(texture_filters ${CMAKE_CURRENT_LIST_DIR}/texture_filters.cpp)
+  target_compile_features(texture_filters PRIVATE cxx_std_20)
+  target_link_libraries(texture_filters PRIVATE camanim_core CLI11::CLI11 OpenImageIO::OpenImageIO camanim_warnings)
+endif()

@@ -162,6 +162,7 @@ TEST_CASE("scene: materials, samplers, texture transform, lights and cameras", "
   CHECK(base.wrap_t == camanim::WrapMode::mirrored_repeat);
   CHECK(base.mag_filter == camanim::FilterMode::nearest);
   CHECK(base.min_filter == camanim::FilterMode::nearest);  // NEAREST_MIPMAP_LINEAR
+  CHECK(base.mipmap == camanim::MipmapMode::linear);
   REQUIRE(base.transform.has_value());
   CHECK(base.transform->offset == glm::vec2(0.5f, 0.25f));
   CHECK(base.transform->rotation == Approx(0.3f));
@@ -288,6 +289,7 @@ TEST_CASE("scene: BoxTextured in its .gltf, embedded and .glb forms", "[unit]") 
     CHECK(base.wrap_t == (separate ? camanim::WrapMode::clamp_to_edge : camanim::WrapMode::repeat));
     CHECK(base.mag_filter == camanim::FilterMode::linear);
     CHECK(base.min_filter == camanim::FilterMode::nearest);  // 9986 NEAREST_MIPMAP_LINEAR
+    CHECK(base.mipmap == camanim::MipmapMode::linear);
     const camanim::TextureImage& image = scene.images.at(std::size_t(base.image));
     REQUIRE(image.width == 211);
     REQUIRE(image.height == 211);

@@ -68,11 +68,12 @@ glm::vec3 one_punctual_light(const RenderScene& scene, const SurfacePoint& surfa
 }
 
 // The camera ray's first surface, or nullopt when it escapes.
-std::optional<SurfacePoint> first_surface(const RenderScene& scene, const CameraRay& ray, std::uint64_t& rays) {
+std::optional<SurfacePoint> first_surface(const RenderScene& scene, const CameraRay& ray, const RayFootprint& footprint,
+                                          std::uint64_t& rays) {
   TraceHit hit;
   ++rays;
   if (!scene.tracer().intersect(ray.origin, ray.direction, 0.0f, kInfinity, hit)) return std::nullopt;
-  return resolve_surface(scene.geometry(), hit, ray.direction);
+  return resolve_surface(scene.geometry(), hit, ray.direction, footprint);
 }
 
 }  // namespace
@@ -87,8 +88,9 @@ glm::vec3 offset_origin(const glm::vec3& point, const glm::vec3& normal) {
 }
 
 RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& settings, const CameraRay& camera_ray,
-                             SampleStream& rng, std::uint64_t& rays) {
+                             const RayFootprint& camera_footprint, SampleStream& rng, std::uint64_t& rays) {
   RadianceResult result;
+  RayFootprint footprint = camera_footprint;
   glm::vec3 throughput(1.0f);
   glm::vec3 origin = camera_ray.origin;
   glm::vec3 direction = camera_ray.direction;
@@ -120,7 +122,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
       break;
     }
     if (bounce == 0) result.hit = true;
-    const SurfacePoint surface = resolve_surface(scene.geometry(), hit, direction);
+    const SurfacePoint surface = resolve_surface(scene.geometry(), hit, direction, footprint);
 
     if (max_component(surface.emission) > 0.0f) {
       float weight = 1.0f;
@@ -180,14 +182,15 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     rng.next_bounce();
     origin = point;
     direction = glm::normalize(next_direction);
+    footprint = continue_footprint(footprint, hit.t, direction);
   }
   return result;
 }
 
 RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                           SampleStream& rng, std::uint64_t& rays) {
+                           const RayFootprint& footprint, SampleStream& rng, std::uint64_t& rays) {
   RadianceResult result;
-  const std::optional<SurfacePoint> found = first_surface(scene, ray, rays);
+  const std::optional<SurfacePoint> found = first_surface(scene, ray, footprint, rays);
   if (!found) {
     result.radiance = glm::vec3(1.0f);
     return result;

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "camanim/render/ray_footprint.hpp"
 #include "camanim/render/sampling.hpp"
 
 namespace camanim {
@@ -26,10 +27,11 @@ struct RadianceResult {
   bool hit = false;  // the camera ray hit geometry (alpha coverage)
 };
 
+// `footprint` is the camera ray's, for texture filtering (ray_footprint.hpp).
 RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                             SampleStream& rng, std::uint64_t& rays);
+                             const RayFootprint& footprint, SampleStream& rng, std::uint64_t& rays);
 RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                           SampleStream& rng, std::uint64_t& rays);
+                           const RayFootprint& footprint, SampleStream& rng, std::uint64_t& rays);
 
 // Offsets a ray origin off a surface along its geometric normal, scaled to the coordinates' magnitude.
 glm::vec3 offset_origin(const glm::vec3& point, const glm::vec3& normal);

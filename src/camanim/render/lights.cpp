@@ -208,8 +208,9 @@ glm::vec3 LightSet::emission_at(const EmissiveTriangle& triangle, glm::vec2 bary
     return (1.0f - barycentric.x - barycentric.y) * uvs[primitive.indices[base]] +
            barycentric.x * uvs[primitive.indices[base + 1]] + barycentric.y * uvs[primitive.indices[base + 2]];
   };
-  const glm::vec4 texel = sample_texture(geometry_->scene(), material.emissive_texture, uv(primitive.texcoords0),
-                                         uv(primitive.texcoords1), true);
+  // Level 0: a light sample has no footprint of its own.
+  const TexCoords coords{uv(primitive.texcoords0), uv(primitive.texcoords1), {}, {}};
+  const glm::vec4 texel = sample_texture(geometry_->textures(), material.emissive_texture, coords, true);
   return triangle.emission * glm::vec3(texel);
 }
 

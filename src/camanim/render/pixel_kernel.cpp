@@ -37,7 +37,8 @@ PixelKernel::PixelKernel(const RenderScene& scene, const FrameCamera& camera, co
       settings_(&settings),
       frame_(frame),
       pinhole_(camera),
-      simple_pinhole_(camera.projection == Projection::perspective && camera.aperture_radius <= 0.0) {}
+      simple_pinhole_(camera.projection == Projection::perspective && camera.aperture_radius <= 0.0),
+      footprint_scale_(footprint_scale(settings.samples_per_pixel())) {}
 
 void PixelKernel::add_samples(int x, int y, int first, int end, SampleSums& sums) const {
   const PixelSampler pixel(settings_->seed, frame_, x, y);
@@ -51,8 +52,8 @@ void PixelKernel::add_samples(int x, int y, int first, int end, SampleSums& sums
             : lens_camera_ray(*camera_, {x + 0.5 + static_cast<double>(offset.x), y + 0.5 + static_cast<double>(offset.y)}, rng);
     RadianceResult result;
     switch (settings_->integrator) {
-      case Integrator::path: result = radiance_path(*scene_, *settings_, ray, rng, sums.rays); break;
-      case Integrator::ao: result = radiance_ao(*scene_, *settings_, ray, rng, sums.rays); break;
+      case Integrator::path: result = radiance_path(*scene_, *settings_, ray, footprint(ray.direction), rng, sums.rays); break;
+      case Integrator::ao: result = radiance_ao(*scene_, *settings_, ray, footprint(ray.direction), rng, sums.rays); break;
       case Integrator::preview:   // 4 x 4 blocks: preview_blocks.hpp
       case Integrator::eyelight: break;  // packets: see the eyelight blocks in renderer.cpp
     }

@@ -9,6 +9,7 @@
 
 #include "camanim/camera/frame_camera.hpp"
 #include "camanim/render/integrators.hpp"
+#include "camanim/render/ray_footprint.hpp"
 #include "camanim/render/render_settings.hpp"
 #include "camanim/render/sampling.hpp"
 
@@ -63,6 +64,8 @@ class PixelKernel {
   int frame() const { return frame_; }
   const FastPinhole& pinhole() const { return pinhole_; }
   const FilterSampler& filter() const { return filter_; }
+  // The footprint of a camera sample's ray, scaled by footprint_scale(spp).
+  RayFootprint footprint(const glm::vec3& direction) const { return camera_footprint(*camera_, direction, footprint_scale_); }
 
  private:
   const RenderScene* scene_;
@@ -72,6 +75,7 @@ class PixelKernel {
   FastPinhole pinhole_;
   FilterSampler filter_;
   bool simple_pinhole_;
+  float footprint_scale_;
 };
 
 // The camera ray through continuous pixel coordinates, through the thin lens

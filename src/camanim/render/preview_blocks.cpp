@@ -177,7 +177,8 @@ void shade_preview_block(const PixelKernel& kernel, int x0, int y0, std::array<S
         continue;
       }
       ++pixel.covered;
-      Shaded entry{lane, s, resolve_surface(scene.geometry(), sample.hit, sample.direction), {}, {}, std::nullopt, {}};
+      Shaded entry{lane, s, resolve_surface(scene.geometry(), sample.hit, sample.direction, kernel.footprint(sample.direction)),
+                   {}, {}, std::nullopt, {}};
       const SurfacePoint& surface = entry.surface;
       entry.frame = Frame::from_normal(surface.shading_normal);
       entry.point = offset_origin(surface.position, surface.geometric_normal);

@@ -30,7 +30,7 @@ void alpha_filter(const RTCFilterFunctionNArguments* args) {
     if (args->valid[i] != -1) continue;
     const unsigned triangle = RTCHitN_primID(args->hit, args->N, i);
     const glm::vec2 barycentric(RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i));
-    const float alpha = surface_alpha(data->geometry->scene(), *data->material, *data->primitive, triangle, barycentric);
+    const float alpha = surface_alpha(*data->geometry, *data->material, *data->primitive, triangle, barycentric);
     bool keep = true;
     if (data->material->alpha_mode == AlphaMode::mask) {
       keep = alpha >= data->material->alpha_cutoff;

@@ -113,7 +113,7 @@ void write_aovs(const render::PixelKernel& kernel, int x, int y, FrameBuffer& bu
   const bool found = scene.tracer().intersect(origin, direction, 0.0f, kInfinity, hit);
   const std::size_t index = static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer.width) + static_cast<std::size_t>(x);
   render::SurfacePoint surface;
-  if (found) surface = render::resolve_surface(scene.geometry(), hit, direction);
+  if (found) surface = render::resolve_surface(scene.geometry(), hit, direction, kernel.footprint(direction));
   if (settings.aov_depth) buffer.depth[index] = found ? hit.t : kInfinity;
   if (settings.aov_normal) {
     const glm::vec3 n = found ? surface.shading_normal : glm::vec3(0.0f);
@@ -132,7 +132,8 @@ void write_aovs(const render::PixelKernel& kernel, int x, int y, FrameBuffer& bu
         render::TraceHit sample_hit;
         ++rays;
         if (scene.tracer().intersect(sample.origin, sample.direction, 0.0f, kInfinity, sample_hit))
-          a += render::resolve_surface(scene.geometry(), sample_hit, sample.direction).base_color;
+          a += render::resolve_surface(scene.geometry(), sample_hit, sample.direction, kernel.footprint(sample.direction))
+                   .base_color;
       }
       a /= static_cast<float>(samples);
     }

@@ -2,7 +2,8 @@
 
 namespace camanim::render {
 
-SceneGeometry::SceneGeometry(const Scene& scene) : scene_(&scene), instanced_(scene.meshes.size(), false) {
+SceneGeometry::SceneGeometry(const Scene& scene)
+    : scene_(&scene), instanced_(scene.meshes.size(), false), textures_(scene) {
   std::vector<int> instance_count(scene.meshes.size(), 0);
   for (const MeshInstance& instance : scene.instances) ++instance_count[static_cast<std::size_t>(instance.mesh)];
   const bool copies_affordable = scene.instanced_triangle_count() <= kFlattenBudget;

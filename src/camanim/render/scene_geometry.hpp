@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "camanim/render/texture_sampler.hpp"
 #include "camanim/scene/scene.hpp"
 
 namespace camanim::render {
@@ -33,6 +34,7 @@ class SceneGeometry {
   explicit SceneGeometry(const Scene& scene);
 
   const Scene& scene() const { return *scene_; }
+  const TextureSet& textures() const { return textures_; }  // mip pyramids, built with the geometry
   const std::vector<InstanceShading>& instances() const { return instances_; }
   // Meshes that get their own BVH and are drawn as instances.
   bool is_instanced(int mesh) const { return instanced_[static_cast<std::size_t>(mesh)]; }
@@ -49,6 +51,7 @@ class SceneGeometry {
   std::vector<InstanceShading> instances_;
   std::vector<bool> instanced_;
   Material default_material_;
+  TextureSet textures_;
 };
 
 }  // namespace camanim::render

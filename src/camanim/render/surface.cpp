@@ -12,59 +12,16 @@ namespace camanim::render {
 
 namespace {
 
-const std::array<float, 256>& srgb_table() {
-  static const std::array<float, 256> table = [] {
-    std::array<float, 256> values{};
-    for (int i = 0; i < 256; ++i) {
-      values[static_cast<std::size_t>(i)] = srgb_eotf(static_cast<float>(i) / 255.0f);
-    }
-    return values;
-  }();
-  return table;
+// KHR_texture_transform's linear part (scale, then rotation), for coordinates and their derivatives.
+glm::vec2 scale_rotate(const UvTransform& t, glm::vec2 uv) {
+  const float c = std::cos(t.rotation), s = std::sin(t.rotation);
+  uv *= t.scale;
+  return {c * uv.x + s * uv.y, -s * uv.x + c * uv.y};  // glTF's rotation matrix
 }
 
-float wrap(float coordinate, WrapMode mode) {
-  switch (mode) {
-    case WrapMode::clamp_to_edge: return std::clamp(coordinate, 0.0f, 1.0f);
-    case WrapMode::mirrored_repeat: {
-      const float period = coordinate - 2.0f * std::floor(coordinate * 0.5f);
-      return period > 1.0f ? 2.0f - period : period;
-    }
-    case WrapMode::repeat: break;
-  }
-  return coordinate - std::floor(coordinate);
-}
-
-int wrap_texel(int index, int size, WrapMode mode) {
-  if (mode == WrapMode::clamp_to_edge) return std::clamp(index, 0, size - 1);
-  if (mode == WrapMode::mirrored_repeat) {
-    const int period = 2 * size;
-    int m = ((index % period) + period) % period;
-    return m < size ? m : period - 1 - m;
-  }
-  return ((index % size) + size) % size;
-}
-
-glm::vec4 fetch(const TextureImage& image, int x, int y, bool srgb) {
-  const std::uint8_t* texel = &image.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
-                                           static_cast<std::size_t>(x)) * 4];
-  if (srgb) {
-    const auto& table = srgb_table();
-    return {table[texel[0]], table[texel[1]], table[texel[2]], static_cast<float>(texel[3]) / 255.0f};
-  }
-  return glm::vec4(texel[0], texel[1], texel[2], texel[3]) / 255.0f;
-}
-
-glm::vec2 transformed_uv(const TextureRef& ref, glm::vec2 uv0, glm::vec2 uv1) {
-  glm::vec2 uv = ref.texcoord == 1 ? uv1 : uv0;
-  if (ref.transform) {
-    const UvTransform& t = *ref.transform;
-    const float c = std::cos(t.rotation), s = std::sin(t.rotation);
-    uv *= t.scale;
-    uv = {c * uv.x + s * uv.y, -s * uv.x + c * uv.y};  // glTF's rotation matrix
-    uv += t.offset;
-  }
-  return uv;
+bool has_texture(const Material& material) {
+  return material.base_color_texture.present() || material.metallic_roughness_texture.present() ||
+         material.normal_texture.present() || material.emissive_texture.present() || material.occlusion_texture.present();
 }
 
 template <class T>
@@ -78,36 +35,40 @@ T interpolate(const std::vector<T>& values, const MeshPrimitive& primitive, std:
 
 }  // namespace
 
-glm::vec4 sample_texture(const Scene& scene, const TextureRef& ref, glm::vec2 uv0, glm::vec2 uv1, bool srgb) {
-  const TextureImage& image = scene.images[static_cast<std::size_t>(ref.image)];
-  if (image.width <= 0 || image.height <= 0) return glm::vec4(1.0f);
-  const glm::vec2 uv = transformed_uv(ref, uv0, uv1);
-  const float x = wrap(uv.x, ref.wrap_s) * static_cast<float>(image.width);
-  const float y = wrap(uv.y, ref.wrap_t) * static_cast<float>(image.height);
-  if (ref.mag_filter == FilterMode::nearest) {
-    return fetch(image, wrap_texel(static_cast<int>(std::floor(x)), image.width, ref.wrap_s),
-                 wrap_texel(static_cast<int>(std::floor(y)), image.height, ref.wrap_t), srgb);
+glm::vec4 sample_texture(const TextureSet& textures, const TextureRef& ref, const TexCoords& coords, bool srgb) {
+  glm::vec2 uv = ref.texcoord == 1 ? coords.uv1 : coords.uv0;
+  UvFootprint footprint = ref.texcoord == 1 ? coords.footprint1 : coords.footprint0;
+  if (ref.transform) {
+    uv = scale_rotate(*ref.transform, uv) + ref.transform->offset;
+    footprint.d_dx = scale_rotate(*ref.transform, footprint.d_dx);
+    footprint.d_dy = scale_rotate(*ref.transform, footprint.d_dy);
   }
-  const float fx = x - 0.5f, fy = y - 0.5f;
-  const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
-  const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
-  const int xa = wrap_texel(x0, image.width, ref.wrap_s), xb = wrap_texel(x0 + 1, image.width, ref.wrap_s);
-  const int ya = wrap_texel(y0, image.height, ref.wrap_t), yb = wrap_texel(y0 + 1, image.height, ref.wrap_t);
-  const glm::vec4 top = glm::mix(fetch(image, xa, ya, srgb), fetch(image, xb, ya, srgb), tx);
-  const glm::vec4 bottom = glm::mix(fetch(image, xa, yb, srgb), fetch(image, xb, yb, srgb), tx);
-  return glm::mix(top, bottom, ty);
+  return textures.sample(ref, uv, footprint, srgb);
 }
 
-float surface_alpha(const Scene& scene, const Material& material, const MeshPrimitive& primitive,
+UvFootprint uv_footprint(const SurfaceFootprint& footprint, const glm::vec3& edge1, const glm::vec3& edge2,
+                         glm::vec2 uv_p0, glm::vec2 uv_p1, glm::vec2 uv_p2) {
+  const float a = glm::dot(edge1, edge1), b = glm::dot(edge1, edge2), c = glm::dot(edge2, edge2);
+  const float determinant = a * c - b * b;
+  if (!(std::abs(determinant) > 1e-30f)) return {};
+  const glm::vec2 du1 = uv_p1 - uv_p0, du2 = uv_p2 - uv_p0;
+  const auto map = [&](const glm::vec3& dp) {
+    const float r1 = glm::dot(edge1, dp), r2 = glm::dot(edge2, dp);
+    const float db1 = (c * r1 - b * r2) / determinant, db2 = (a * r2 - b * r1) / determinant;
+    return du1 * db1 + du2 * db2;
+  };
+  return {map(footprint.dp_dx), map(footprint.dp_dy), kMaxAnisotropy};
+}
+
+float surface_alpha(const SceneGeometry& geometry, const Material& material, const MeshPrimitive& primitive,
                     std::uint32_t triangle, glm::vec2 barycentric) {
   float alpha = material.base_color_factor.a;
   if (!primitive.colors.empty()) alpha *= interpolate(primitive.colors, primitive, triangle, barycentric).a;
   if (material.base_color_texture.present()) {
-    const glm::vec2 uv0 = primitive.texcoords0.empty() ? glm::vec2(0.0f)
-                                                       : interpolate(primitive.texcoords0, primitive, triangle, barycentric);
-    const glm::vec2 uv1 = primitive.texcoords1.empty() ? glm::vec2(0.0f)
-                                                       : interpolate(primitive.texcoords1, primitive, triangle, barycentric);
-    alpha *= sample_texture(scene, material.base_color_texture, uv0, uv1, false).a;
+    TexCoords coords;
+    if (!primitive.texcoords0.empty()) coords.uv0 = interpolate(primitive.texcoords0, primitive, triangle, barycentric);
+    if (!primitive.texcoords1.empty()) coords.uv1 = interpolate(primitive.texcoords1, primitive, triangle, barycentric);
+    alpha *= sample_texture(geometry.textures(), material.base_color_texture, coords, true).a;
   }
   return alpha;
 }
@@ -120,8 +81,9 @@ float hash_to_unit(float a, float b, float c, std::uint32_t d) {
   return static_cast<float>(h >> 40) * 0x1p-24f;
 }
 
-SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction) {
-  const Scene& scene = geometry.scene();
+SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction,
+                             const RayFootprint& footprint) {
+  const TextureSet& textures = geometry.textures();
   const InstanceShading& instance = geometry.instances()[static_cast<std::size_t>(hit.target.instance)];
   const MeshPrimitive& primitive = geometry.primitive(hit.target);
   const Material& material = geometry.material_of(primitive);
@@ -143,8 +105,22 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
   const float ns_length = glm::length(ns);
   ns = ns_length > 0.0f && std::isfinite(ns_length) ? ns / ns_length : ng;
 
-  if (!primitive.texcoords0.empty()) surface.uv0 = interpolate(primitive.texcoords0, primitive, hit.triangle, b);
-  if (!primitive.texcoords1.empty()) surface.uv1 = interpolate(primitive.texcoords1, primitive, hit.triangle, b);
+  TexCoords& coords = surface.texcoords;
+  if (!primitive.texcoords0.empty()) coords.uv0 = interpolate(primitive.texcoords0, primitive, hit.triangle, b);
+  if (!primitive.texcoords1.empty()) coords.uv1 = interpolate(primitive.texcoords1, primitive, hit.triangle, b);
+  if (!footprint.empty() && has_texture(material)) {
+    const glm::mat3 world_from_object3(instance.world_from_object);
+    const glm::vec3 edge1 = world_from_object3 * (p1 - p0), edge2 = world_from_object3 * (p2 - p0);
+    const SurfaceFootprint on_surface = transfer_footprint(footprint, hit.t, direction, ng);
+    const auto footprint_of = [&](const std::vector<glm::vec2>& uvs) {
+      if (uvs.empty()) return UvFootprint{};
+      return uv_footprint(on_surface, edge1, edge2, uvs[primitive.indices[base]], uvs[primitive.indices[base + 1]],
+                          uvs[primitive.indices[base + 2]]);
+    };
+    coords.footprint0 = footprint_of(primitive.texcoords0);
+    coords.footprint1 = footprint_of(primitive.texcoords1);
+    if (!footprint.anisotropic) coords.footprint0.max_anisotropy = coords.footprint1.max_anisotropy = 1;
+  }
 
   if (material.normal_texture.present()) {
     const glm::mat3 world_from_object3(instance.world_from_object);
@@ -173,7 +149,7 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
     if (glm::dot(tangent, tangent) > 1e-20f) {
       tangent = glm::normalize(tangent);
       const glm::vec3 bitangent = glm::cross(ns, tangent) * handedness;
-      const glm::vec4 texel = sample_texture(scene, material.normal_texture, surface.uv0, surface.uv1, false);
+      const glm::vec4 texel = sample_texture(textures, material.normal_texture, coords, false);
       const float scale = material.normal_texture.scale;
       const glm::vec3 local(scale * (2.0f * texel.x - 1.0f), scale * (2.0f * texel.y - 1.0f), 2.0f * texel.z - 1.0f);
       const glm::vec3 mapped = local.x * tangent + local.y * bitangent + local.z * ns;
@@ -191,14 +167,14 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
 
   glm::vec4 base_color = material.base_color_factor;
   if (material.base_color_texture.present())
-    base_color *= sample_texture(scene, material.base_color_texture, surface.uv0, surface.uv1, true);
+    base_color *= sample_texture(textures, material.base_color_texture, coords, true);
   if (!primitive.colors.empty()) base_color *= interpolate(primitive.colors, primitive, hit.triangle, b);
   surface.base_color = glm::vec3(base_color);
   surface.alpha = base_color.a;
   surface.metallic = material.metallic_factor;
   surface.roughness = material.roughness_factor;
   if (material.metallic_roughness_texture.present()) {
-    const glm::vec4 texel = sample_texture(scene, material.metallic_roughness_texture, surface.uv0, surface.uv1, false);
+    const glm::vec4 texel = sample_texture(textures, material.metallic_roughness_texture, coords, false);
     surface.roughness *= texel.y;
     surface.metallic *= texel.z;
   }
@@ -207,11 +183,11 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
   if (surface.front_face || material.double_sided) {
     glm::vec3 emission = material.emissive_factor * material.emissive_strength;
     if (material.emissive_texture.present() && emission != glm::vec3(0.0f))
-      emission *= glm::vec3(sample_texture(scene, material.emissive_texture, surface.uv0, surface.uv1, true));
+      emission *= glm::vec3(sample_texture(textures, material.emissive_texture, coords, true));
     surface.emission = emission;
   }
   if (material.occlusion_texture.present()) {
-    const float occluded = sample_texture(scene, material.occlusion_texture, surface.uv0, surface.uv1, false).x;
+    const float occluded = sample_texture(textures, material.occlusion_texture, coords, false).x;
     surface.occlusion = 1.0f + material.occlusion_texture.scale * (occluded - 1.0f);
   }
   return surface;

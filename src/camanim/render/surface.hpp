@@ -6,17 +6,25 @@
 
 #include <glm/glm.hpp>
 
+#include "camanim/render/ray_footprint.hpp"
 #include "camanim/render/ray_tracer.hpp"
+#include "camanim/render/texture_sampler.hpp"
 #include "camanim/scene/scene.hpp"
 
 namespace camanim::render {
+
+// Both TEXCOORD sets at a point and how they change across the lookup's footprint.
+struct TexCoords {
+  glm::vec2 uv0{0.0f}, uv1{0.0f};
+  UvFootprint footprint0, footprint1;
+};
 
 struct SurfacePoint {
   glm::vec3 position{0.0f};
   glm::vec3 geometric_normal{0.0f, 0.0f, 1.0f};  // unit, on the side the ray came from
   glm::vec3 shading_normal{0.0f, 0.0f, 1.0f};    // unit, interpolated and normal-mapped, same side
   bool front_face = true;  // the ray hit the side the glTF winding calls front
-  glm::vec2 uv0{0.0f}, uv1{0.0f};
+  TexCoords texcoords;
   const Material* material = nullptr;
   // The material at this point (linear values).
   glm::vec3 base_color{1.0f};
@@ -27,15 +35,24 @@ struct SurfacePoint {
   float occlusion = 1.0f;    // baked ambient occlusion (occlusionTexture)
 };
 
-// Resolves a hit of the ray (origin, direction).
-SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction);
+// Resolves a hit of the ray (origin, direction); textures are filtered over
+// `footprint` transferred to the hit (an empty footprint: point lookups).
+SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction,
+                             const RayFootprint& footprint);
 
-// Texture lookup with the sampler's wrap and filter modes and KHR_texture_transform;
-// `srgb` decodes colour textures to linear. Returns raw RGBA in [0, 1].
-glm::vec4 sample_texture(const Scene& scene, const TextureRef& ref, glm::vec2 uv0, glm::vec2 uv1, bool srgb);
+// Texture lookup with the sampler's wrap, filter and mipmap modes and
+// KHR_texture_transform (which scales the footprint too); `srgb` decodes colour
+// textures to linear. Returns RGBA in [0, 1].
+glm::vec4 sample_texture(const TextureSet& textures, const TextureRef& ref, const TexCoords& coords, bool srgb);
 
-// Base-colour alpha (factor, texture and COLOR_0) at a point of a triangle; for alpha filters.
-float surface_alpha(const Scene& scene, const Material& material, const MeshPrimitive& primitive,
+// The UV footprint of a triangle's TEXCOORD set `uvs` for a footprint on its plane:
+// the barycentric derivatives of the hit point (least squares in the plane of the
+// world-space edges `edge1` = p1 - p0 and `edge2` = p2 - p0) mapped through the UVs.
+UvFootprint uv_footprint(const SurfaceFootprint& footprint, const glm::vec3& edge1, const glm::vec3& edge2,
+                         glm::vec2 uv_p0, glm::vec2 uv_p1, glm::vec2 uv_p2);
+
+// Base-colour alpha (factor, texture at level 0 and COLOR_0) at a point of a triangle; for alpha filters.
+float surface_alpha(const SceneGeometry& geometry, const Material& material, const MeshPrimitive& primitive,
                     std::uint32_t triangle, glm::vec2 barycentric);
 
 // A reproducible uniform number in [0, 1) from a ray and a triangle (stochastic transparency).

@@ -30,6 +30,17 @@ FilterMode filter_mode(int gl) {
   }
 }
 
+// Which mip levels minFilter asks for; undefined = trilinear (the spec leaves it open).
+MipmapMode mipmap_mode(int gl) {
+  switch (gl) {
+    case TINYGLTF_TEXTURE_FILTER_NEAREST:
+    case TINYGLTF_TEXTURE_FILTER_LINEAR: return MipmapMode::none;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: return MipmapMode::nearest;
+    default: return MipmapMode::linear;
+  }
+}
+
 // Resolves texture infos to TextureRefs, decoding each image on its first use.
 class TextureResolver {
  public:
@@ -103,6 +114,7 @@ TextureRef TextureResolver::texture_ref(const tinygltf::TextureInfo& info, int t
     ref.wrap_t = wrap_mode(sampler.wrapT);
     ref.mag_filter = filter_mode(sampler.magFilter);
     ref.min_filter = filter_mode(sampler.minFilter);
+    ref.mipmap = mipmap_mode(sampler.minFilter);
   }
   ref.texcoord = tex_coord;
   if (const tinygltf::Value* transform = extension(info.extensions, "KHR_texture_transform")) {

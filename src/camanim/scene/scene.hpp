@@ -16,6 +16,9 @@ namespace camanim {
 
 enum class WrapMode : std::uint8_t { repeat, clamp_to_edge, mirrored_repeat };
 enum class FilterMode : std::uint8_t { nearest, linear };
+// How a minified lookup uses mip levels (glTF minFilter): none (NEAREST, LINEAR),
+// the nearest level (*_MIPMAP_NEAREST) or a blend of the two nearest (*_MIPMAP_LINEAR).
+enum class MipmapMode : std::uint8_t { none, nearest, linear };
 
 // KHR_texture_transform, applied as uv' = T * R * S * uv (glTF order).
 struct UvTransform {
@@ -30,7 +33,8 @@ struct TextureRef {
   WrapMode wrap_s = WrapMode::repeat;
   WrapMode wrap_t = WrapMode::repeat;
   FilterMode mag_filter = FilterMode::linear;
-  FilterMode min_filter = FilterMode::linear;
+  FilterMode min_filter = FilterMode::linear;   // within a mip level
+  MipmapMode mipmap = MipmapMode::linear;       // undefined minFilter: trilinear
   std::optional<UvTransform> transform;
   float scale = 1.0f;  // normalTexture.scale or occlusionTexture.strength
   bool present() const { return image >= 0; }
