@@ -38,7 +38,7 @@ PixelKernel::PixelKernel(const RenderScene& scene, const FrameCamera& camera, co
       frame_(frame),
       pinhole_(camera),
       simple_pinhole_(camera.projection == Projection::perspective && camera.aperture_radius <= 0.0),
-      footprint_scale_(footprint_scale(settings.samples_per_pixel())) {}
+      spread_(camera, footprint_scale(settings.samples_per_pixel())) {}
 
 void PixelKernel::add_samples(int x, int y, int first, int end, SampleSums& sums) const {
   const PixelSampler pixel(settings_->seed, frame_, x, y);

@@ -65,7 +65,7 @@ class PixelKernel {
   const FastPinhole& pinhole() const { return pinhole_; }
   const FilterSampler& filter() const { return filter_; }
   // The footprint of a camera sample's ray, scaled by footprint_scale(spp).
-  RayFootprint footprint(const glm::vec3& direction) const { return camera_footprint(*camera_, direction, footprint_scale_); }
+  RayFootprint footprint(const glm::vec3& direction) const { return spread_.footprint(direction); }
 
  private:
   const RenderScene* scene_;
@@ -75,7 +75,7 @@ class PixelKernel {
   FastPinhole pinhole_;
   FilterSampler filter_;
   bool simple_pinhole_;
-  float footprint_scale_;
+  CameraSpread spread_;
 };
 
 // The camera ray through continuous pixel coordinates, through the thin lens

@@ -11,24 +11,30 @@ float footprint_scale(int samples_per_pixel) {
   return std::clamp(2.0f / std::sqrt(static_cast<float>(std::max(samples_per_pixel, 1))), 0.125f, 1.0f);
 }
 
-RayFootprint camera_footprint(const FrameCamera& camera, const glm::vec3& direction, float scale) {
-  const glm::vec3 right(camera.right), up(camera.up), forward(camera.forward);
-  const float half = static_cast<float>(camera.projection == Projection::perspective ? camera.tan_half_vfov : camera.half_height);
-  // Film units per pixel (pixel_to_film), x to the right, y down the image.
-  const glm::vec3 dfilm_dx = right * (2.0f * half * static_cast<float>(camera.aspect()) / static_cast<float>(camera.width) * scale);
-  const glm::vec3 dfilm_dy = up * (-2.0f * half / static_cast<float>(camera.height) * scale);
+CameraSpread::CameraSpread(const FrameCamera& camera, float scale)
+    : forward_(camera.forward), orthographic_(camera.projection == Projection::orthographic) {
+  const double half = orthographic_ ? camera.half_height : camera.tan_half_vfov;
+  dfilm_dx_ = glm::vec3(camera.right * (2.0 * half * camera.aspect() / camera.width * scale));
+  dfilm_dy_ = glm::vec3(camera.up * (-2.0 * half / camera.height * scale));
+}
+
+RayFootprint CameraSpread::footprint(const glm::vec3& direction) const {
   RayFootprint footprint;
-  if (camera.projection == Projection::orthographic) {
-    footprint.dorigin_dx = dfilm_dx;
-    footprint.dorigin_dy = dfilm_dy;
+  if (orthographic_) {
+    footprint.dorigin_dx = dfilm_dx_;
+    footprint.dorigin_dy = dfilm_dy_;
     return footprint;
   }
   // d = D / |D| with D = film + forward, so |D| = 1 / (d . forward) and
   // dd = (dD - d (d . dD)) / |D|.
-  const float inverse_length = glm::dot(direction, forward);
-  footprint.ddirection_dx = (dfilm_dx - direction * glm::dot(direction, dfilm_dx)) * inverse_length;
-  footprint.ddirection_dy = (dfilm_dy - direction * glm::dot(direction, dfilm_dy)) * inverse_length;
+  const float inverse_length = glm::dot(direction, forward_);
+  footprint.ddirection_dx = (dfilm_dx_ - direction * glm::dot(direction, dfilm_dx_)) * inverse_length;
+  footprint.ddirection_dy = (dfilm_dy_ - direction * glm::dot(direction, dfilm_dy_)) * inverse_length;
   return footprint;
+}
+
+RayFootprint camera_footprint(const FrameCamera& camera, const glm::vec3& direction, float scale) {
+  return CameraSpread(camera, scale).footprint(direction);
 }
 
 SurfaceFootprint transfer_footprint(const RayFootprint& footprint, float t, const glm::vec3& direction,

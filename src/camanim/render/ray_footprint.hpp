@@ -35,8 +35,20 @@ struct SurfaceFootprint {
 // test measured 1.5x less flicker and error than half a pixel (docs/rendering.md).
 float footprint_scale(int samples_per_pixel);
 
-// The camera ray with unit `direction` differentiated over one pixel times
+// A frame camera's pixel spacing in float, set up once per frame: footprint(d)
+// is the camera ray with unit direction d differentiated over one pixel times
 // `scale` (pinhole perspective or orthographic; a thin lens counts as its pinhole).
+class CameraSpread {
+ public:
+  CameraSpread(const FrameCamera& camera, float scale);
+  RayFootprint footprint(const glm::vec3& direction) const;
+
+ private:
+  glm::vec3 dfilm_dx_, dfilm_dy_, forward_;  // film units per pixel, x right and y down the image
+  bool orthographic_;
+};
+
+// CameraSpread(camera, scale).footprint(direction).
 RayFootprint camera_footprint(const FrameCamera& camera, const glm::vec3& direction, float scale);
 
 // Transfers the footprint to the plane with normal `normal` that the ray
