@@ -1,6 +1,7 @@
 #include "camanim/render/lights.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -63,6 +64,28 @@ LightSet::LightSet(const SceneGeometry& geometry, const LightingSettings& lighti
   }
   for (float& value : emissive_cdf_) value = total > 0.0 ? static_cast<float>(value / total) : 0.0f;
   if (!emissive_cdf_.empty()) emissive_cdf_.back() = 1.0f;
+  // Emitters: the runs of triangles of one (instance, primitive), contiguous above.
+  for (std::uint32_t begin = 0; begin < emissive_.size();) {
+    std::uint32_t end = begin + 1;
+    while (end < emissive_.size() && emissive_[end].target.instance == emissive_[begin].target.instance &&
+           emissive_[end].target.primitive == emissive_[begin].target.primitive)
+      ++end;
+    glm::vec3 lower(std::numeric_limits<float>::infinity()), upper(-std::numeric_limits<float>::infinity());
+    for (std::uint32_t t = begin; t < end; ++t)
+      for (const glm::vec3& p : {emissive_[t].p0, emissive_[t].p1, emissive_[t].p2}) {
+        lower = glm::min(lower, p);
+        upper = glm::max(upper, p);
+      }
+    Emitter emitter;
+    emitter.lower = lower;
+    emitter.upper = upper;
+    emitter.radius2 = 0.25f * glm::dot(upper - lower, upper - lower);
+    emitter.power = emissive_cdf_[end] - emissive_cdf_[begin];
+    emitter.begin = begin;
+    emitter.end = end;
+    emitters_.push_back(emitter);
+    begin = end;
+  }
 
   const bool has_own_lights = !punctual_.empty() || !emissive_.empty();
   if (!has_own_lights && lighting.default_sun) {
@@ -162,6 +185,34 @@ LightSample LightSet::sample_emissive(const glm::vec3& point, float u_select, gl
   const auto it = std::upper_bound(emissive_cdf_.begin() + 1, emissive_cdf_.end(), u_select);
   const std::size_t index = std::min(static_cast<std::size_t>(it - emissive_cdf_.begin()) - 1, emissive_.size() - 1);
   const float pmf = emissive_cdf_[index + 1] - emissive_cdf_[index];
+  if (!(pmf > 0.0f)) return {};
+  return sample_on(emissive_[index], pmf, point, u_point);
+}
+
+LightSample LightSet::sample_emissive_near(const glm::vec3& point, float u_select, glm::vec2 u_point) const {
+  if (emitters_.size() > kMaxNearEmitters) return sample_emissive(point, u_select, u_point);
+  std::array<float, kMaxNearEmitters> weights{};
+  float total = 0.0f;
+  for (std::size_t e = 0; e < emitters_.size(); ++e) {
+    const Emitter& emitter = emitters_[e];
+    // The distance to its bounding box: a long strip close by is close, whatever its centre's distance.
+    const glm::vec3 offset = glm::max(glm::max(emitter.lower - point, point - emitter.upper), glm::vec3(0.0f));
+    weights[e] = emitter.power / std::max(glm::dot(offset, offset), emitter.radius2 * 1e-2f + 1e-8f);
+    total += weights[e];
+  }
+  if (!(total > 0.0f)) return {};
+  float target = u_select * total;
+  std::size_t chosen = 0;
+  while (chosen + 1 < emitters_.size() && target >= weights[chosen]) target -= weights[chosen++];
+  const Emitter& emitter = emitters_[chosen];
+  if (!(weights[chosen] > 0.0f)) return {};
+  // The rest of u_select picks the triangle within the emitter by power.
+  const float u_triangle = std::clamp(target / weights[chosen], 0.0f, 1.0f);
+  const float low = emissive_cdf_[emitter.begin], high = emissive_cdf_[emitter.end];
+  const auto first = emissive_cdf_.begin() + emitter.begin + 1, last = emissive_cdf_.begin() + emitter.end + 1;
+  const auto it = std::upper_bound(first, last, low + u_triangle * (high - low));
+  const std::size_t index = std::min(static_cast<std::size_t>(it - emissive_cdf_.begin()) - 1, static_cast<std::size_t>(emitter.end - 1));
+  const float pmf = weights[chosen] / total * (emissive_cdf_[index + 1] - emissive_cdf_[index]) / (high - low);
   if (!(pmf > 0.0f)) return {};
   return sample_on(emissive_[index], pmf, point, u_point);
 }

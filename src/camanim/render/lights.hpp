@@ -59,6 +59,14 @@ class LightSet {
   LightSample sample_punctual(const PunctualLight& light, const glm::vec3& point) const;
   // One emissive triangle chosen by power, a uniform point on it.
   LightSample sample_emissive(const glm::vec3& point, float u_select, glm::vec2 u_point) const;
+  // One emissive triangle for a receiver at `point`: an emitter (a primitive's
+  // emissive triangles) chosen by its power over its squared distance (to its
+  // bounding box), then one of
+  // its triangles by power, a uniform point on it. Unbiased, and a nearby small
+  // emitter is no longer a rare, huge sample (the preview's fireflies). With more
+  // than kMaxNearEmitters emitters it is sample_emissive().
+  static constexpr std::size_t kMaxNearEmitters = 64;
+  LightSample sample_emissive_near(const glm::vec3& point, float u_select, glm::vec2 u_point) const;
   // Solid-angle density of sample_light() at a receiver (point, normal) for the
   // direction to a hit on triangle `triangle` of (instance, primitive); 0 when it is not an emitter.
   float emissive_pdf(const HitTarget& target, std::uint32_t triangle, const glm::vec3& point, const glm::vec3& normal,
@@ -69,6 +77,13 @@ class LightSet {
   std::vector<PunctualLight> punctual_;
   std::vector<EmissiveTriangle> emissive_;
   std::vector<float> emissive_cdf_;  // size + 1, normalised
+  struct Emitter {
+    glm::vec3 lower{0.0f}, upper{0.0f};  // bounding box
+    float radius2 = 0.0f;  // half its diagonal, squared
+    float power = 0.0f;    // share of all emissive power
+    std::uint32_t begin = 0, end = 0;  // its triangles in emissive_
+  };
+  std::vector<Emitter> emitters_;
   std::unordered_map<std::uint64_t, std::uint32_t> emissive_index_;  // (instance, primitive, triangle) -> index
   bool use_tree_ = true;
   LightTree tree_;                             // lights 0..E-1 emissive triangles, then tree_punctual_

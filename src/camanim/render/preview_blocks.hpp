@@ -1,28 +1,40 @@
-// The preview integrator, rendered 4 x 4 pixels at a time with 16-wide packets:
-// camera rays per sample, every sample shaded at its own hit, and the shadow,
-// occlusion and emitter rays of the whole block traced as packets.
+// The preview integrator, rendered 4 x 4 pixels at a time with 16-wide packets,
+// then a geometry-aware filter of its ambient-occlusion and emitter terms.
 // Internal to the render module.
 //
-// Per sample: emission, the sky's ambient and glossy reflection, one
-// ambient-occlusion ray and one emitter sample. Per punctual light, the samples
-// of a pixel that hit the same surface (instance, primitive) share one shadow
-// ray, cast from the first of them; each still weighs the light with its own
-// BSDF and normal. So textures and edges stay antialiased by their samples
-// while a light costs one shadow ray per surface and pixel, not per sample;
-// only a shadow boundary inside a pixel is resolved by that one ray.
+// Visibility is supersampled, lighting is not: every camera sample resolves its
+// own surface (so textures and edges stay antialiased), and the samples of a
+// pixel that land on one surface (same primitive, nearly the same plane) form a
+// group that is lit once, with the group's mean material and normal. Per group:
+// emission, the sky's ambient and glossy reflection, one ambient-occlusion ray,
+// one emitter sample, and one shadow ray per strong punctual light plus one for
+// the weak rest. For each pixel's principal group (most samples) the occlusion
+// and emitter rays are interleaved over the 4 x 4 block (one stratified
+// 16-point set) and their results are averaged over neighbouring pixels of the
+// same surface (a separable 7-tap cross-bilateral filter on position and
+// normal), so a pixel sees about as many of those rays as its neighbourhood.
 #pragma once
 
-#include <array>
+#include <cstdint>
 
+#include <glm/glm.hpp>
+
+#include "camanim/image/frame_buffer.hpp"
 #include "camanim/render/pixel_kernel.hpp"
-#include "camanim/render/ray_tracer.hpp"
 
 namespace camanim::render {
 
 inline constexpr int kBlockSize = 4;  // block edge in pixels: 16 lanes
 
-// Renders every sample of the block whose top-left pixel is (x0, y0) into one
-// SampleSums per lane (lane = (y - y0) * 4 + (x - x0); lanes outside the frame stay empty).
-void shade_preview_block(const PixelKernel& kernel, int x0, int y0, std::array<SampleSums, kPacketSize>& sums);
+struct PreviewCounts {
+  std::uint64_t rays = 0;
+  std::uint64_t nonfinite = 0;
+};
+
+// Renders the preview integrator's colour and alpha into buffer.rgba (sized by the caller).
+PreviewCounts render_preview(const PixelKernel& kernel, FrameBuffer& buffer);
+
+// One pixel exactly as render_preview() computes it (renders its filter's neighbourhood).
+glm::vec4 render_preview_pixel(const PixelKernel& kernel, int x, int y);
 
 }  // namespace camanim::render

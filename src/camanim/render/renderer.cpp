@@ -203,27 +203,20 @@ FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, co
     total_rays += adaptive_stats.rays;
     total_nonfinite += adaptive_stats.nonfinite;
   }
+  const bool preview = !adaptive && settings.integrator == Integrator::preview;
+  if (preview) {
+    const render::PreviewCounts counts = render::render_preview(kernel, buffer);
+    total_rays += counts.rays;
+    total_nonfinite += counts.nonfinite;
+  }
 
   tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y, 1), [&](const tbb::blocked_range<int>& range) {
     for (int tile = range.begin(); tile != range.end(); ++tile) {
       std::uint64_t rays = 0, nonfinite = 0;
       const int tx = (tile % tiles_x) * kTileSize, ty = (tile / tiles_x) * kTileSize;
       const int x_end = std::min(tx + kTileSize, camera.width), y_end = std::min(ty + kTileSize, camera.height);
-      if (adaptive) {
+      if (adaptive || preview) {
         // Colour is done; only the AOVs remain.
-      } else if (settings.integrator == Integrator::preview) {
-        for (int by = ty; by < y_end; by += kBlock)
-          for (int bx = tx; bx < x_end; bx += kBlock) {
-            std::array<render::SampleSums, render::kPacketSize> block;
-            render::shade_preview_block(kernel, bx, by, block);
-            for (int lane = 0; lane < render::kPacketSize; ++lane) {
-              const int x = bx + lane % kBlock, y = by + lane / kBlock;
-              const render::SampleSums& sums = block[static_cast<std::size_t>(lane)];
-              if (x < camera.width && y < camera.height) store(buffer, x, y, sums.mean());
-              rays += sums.rays;
-              nonfinite += sums.nonfinite;
-            }
-          }
       } else if (settings.integrator == Integrator::eyelight) {
         for (int by = ty; by < y_end; by += kBlock)
           for (int bx = tx; bx < x_end; bx += kBlock) {
@@ -274,12 +267,7 @@ glm::vec4 render_pixel(const RenderScene& scene, const FrameCamera& camera, cons
     return {whole.rgba[index], whole.rgba[index + 1], whole.rgba[index + 2], whole.rgba[index + 3]};
   }
   const render::PixelKernel kernel(scene, camera, settings, frame);
-  if (settings.integrator == Integrator::preview) {
-    std::array<render::SampleSums, render::kPacketSize> block;
-    const int bx = x - x % kBlock, by = y - y % kBlock;
-    render::shade_preview_block(kernel, bx, by, block);
-    return block[static_cast<std::size_t>((y - by) * kBlock + (x - bx))].mean();
-  }
+  if (settings.integrator == Integrator::preview) return render::render_preview_pixel(kernel, x, y);
   if (settings.integrator == Integrator::eyelight) {
     std::array<glm::vec4, render::kPacketSize> block;
     std::uint64_t rays = 0;
