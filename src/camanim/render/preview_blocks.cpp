@@ -224,6 +224,7 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
     if (!in_frame(lane)) continue;
     const std::size_t lane_begin = groups.size();
     PreviewPixel& pixel = image.at(x0 + lane % kBlockSize, y0 + lane / kBlockSize);
+    pixel = PreviewPixel{};  // storage is reused between frames
     for (int s = 0; s < spp; ++s) {
       const std::size_t index = static_cast<std::size_t>(lane * spp + s);
       const CameraSample& sample = samples[index];
@@ -523,7 +524,7 @@ PreviewCounts render_preview(const PixelKernel& kernel, FrameBuffer& buffer) {
   std::vector<Terms>& across = across_storage;
   image.width = width;
   image.height = height;
-  image.pixels.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), PreviewPixel{});
+  image.pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));  // each block resets its pixels
   constexpr int kTile = 16;
   const int tiles_x = (width + kTile - 1) / kTile, tiles_y = (height + kTile - 1) / kTile;
   std::vector<PreviewCounts> tile_counts(static_cast<std::size_t>(tiles_x * tiles_y));
