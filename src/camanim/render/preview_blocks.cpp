@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -29,6 +30,8 @@ constexpr float kFilterPlane = 2.0f;
 // Normals at more than about 45 degrees never mix (a wall and the floor);
 // fluted columns and gentle curves do, with less weight.
 constexpr float kFilterFacing = 0.7f;
+// Sampled light is filtered on dielectrics at least this rough (little highlight to smear).
+constexpr float kFilteredRoughness = 0.6f;
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -38,7 +41,8 @@ struct PreviewPixel {
   int count = 0;          // camera samples
   int covered = 0;        // samples whose camera ray hit geometry (alpha)
   int members = 0;        // samples in the principal group (0: no group, nothing to filter)
-  bool traced = false;    // the principal group traced its occlusion and sampled-light rays (every other pixel)
+  bool traced = false;    // the principal group traced its occlusion (and filtered light) rays: every other pixel
+  bool filter_light = false;  // its sampled light is filtered (rough dielectrics), else it is in `fixed`
   glm::vec3 ambient{0.0f};      // principal group, per sample: sky ambient and reflection before occlusion
   float occlusion = 1.0f;       // principal group: its occlusion ray's visibility
   glm::vec3 reflectance{1.0f};  // principal group: the sampled light is stored divided by it
@@ -139,6 +143,7 @@ struct Scratch {
   std::vector<PendingRay> shadow, occlusion;
   std::vector<LightSample> towards;
   std::vector<glm::vec3> unshadowed;
+  std::vector<std::pair<Frame, ShadingBsdf>> member_bsdfs;
 };
 
 // `footprints` pixel footprints at `distance` along a camera ray, in world units.
@@ -278,7 +283,11 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
   std::vector<LightSample>& towards = scratch.towards;
   std::vector<glm::vec3>& unshadowed = scratch.unshadowed;
   constexpr float kStrongLight = 0.05f;
-  for (const Group& group : groups) {
+  std::vector<std::pair<Frame, ShadingBsdf>>& member_bsdfs = scratch.member_bsdfs;
+  for (std::size_t group_number = 0; group_number < groups.size(); ++group_number) {
+    const Group& group = groups[group_number];
+    const int group_index = static_cast<int>(group_number);
+    member_bsdfs.clear();
     const int lane = group.lane;
     const int x = x0 + lane % kBlockSize, y = y0 + lane / kBlockSize;
     PreviewPixel& pixel = image.at(x, y);
@@ -320,36 +329,42 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
       pixel.tolerance = tolerance_at(kernel, head.hit.t, kFilterPlane);
     }
 
-    // Principal groups trace their occlusion and sampled-light rays on the
-    // pixels of one colour of a checkerboard (8 of a block's 16, one stratified
-    // 8-point set); the filter fills in the others from their neighbours.
-    const bool traced = !group.principal || ((x + y) & 1) == 0;
-    if (group.principal) pixel.traced = traced;
+    // Principal groups trace their occlusion ray on the pixels of one colour of
+    // a checkerboard (8 of a block's 16, one stratified 8-point set) and the
+    // filter fills in the others from their neighbours. Their sampled light
+    // (emitter and weak punctual lights) is filtered the same way on rough
+    // dielectrics only: on glossy or metal surfaces it is mostly highlights,
+    // which a filter would smear, so there it is traced per pixel and kept as is.
+    const bool checker = ((x + y) & 1) == 0;
+    const bool filter_light = group.principal && roughness >= kFilteredRoughness && metallic < 0.5f;
+    const bool trace_occlusion = !group.principal || checker;
+    const bool trace_light = !filter_light || checker;
+    if (group.principal) {
+      pixel.traced = checker;
+      pixel.filter_light = filter_light;
+    }
     SampleStream own(pixels[static_cast<std::size_t>(lane)], group.head);
     SampleStream interleaved(block_sampler, lane / 2);
-    SampleStream& rng = group.principal ? interleaved : own;
-    if (!traced) {
-      // Only the strong punctual lights below.
-    } else {
-    const glm::vec3 ao_direction = frame.to_world(sample_cosine_hemisphere(rng.get_2d(Slot::occlusion)));
-    if (glm::dot(ao_direction, surface.geometric_normal) > 0.0f)
-      occlusion.push_back({point, ao_direction, reach, lane, group.principal ? Target::principal_occlusion : Target::fixed,
-                           ambient * members});
-    else if (!group.principal)
-      pixel.fixed += ambient * members;  // the principal group's visibility stays 1
-
-    if (lights.has_emissive()) {
+    SampleStream& rng = group.principal && checker ? interleaved : own;
+    if (trace_occlusion) {
+      const glm::vec3 ao_direction = frame.to_world(sample_cosine_hemisphere(rng.get_2d(Slot::occlusion)));
+      if (glm::dot(ao_direction, surface.geometric_normal) > 0.0f)
+        occlusion.push_back({point, ao_direction, reach, lane, group.principal ? Target::principal_occlusion : Target::fixed,
+                             ambient * members});
+      else if (!group.principal)
+        pixel.fixed += ambient * members;  // the principal group's visibility stays 1
+    }
+    if (trace_light && lights.has_emissive()) {
       const float u_select = rng.get_1d(Slot::emitter_select);
       const LightSample sample = lights.sample_emissive_near(surface.position, u_select, rng.get_2d(Slot::emitter_point));
       if (sample.pdf > 0.0f && glm::dot(sample.direction, surface.geometric_normal) > 0.0f) {
         const glm::vec3 f = bsdf.evaluate(frame.to_local(sample.direction)).f_cos;
         if (max_component(f) > 0.0f) {
-          const glm::vec3 value = group.principal ? f * sample.contribution / demodulate : f * sample.contribution * members;
+          const glm::vec3 value = filter_light ? f * sample.contribution / demodulate : f * sample.contribution * members;
           shadow.push_back({point, sample.direction, sample.distance * (1.0f - 1e-4f), lane,
-                            group.principal ? Target::principal_sampled : Target::fixed, value});
+                            filter_light ? Target::principal_sampled : Target::fixed, value});
         }
       }
-    }
     }
 
     // Punctual lights: strong ones (at least kStrongLight of the group's
@@ -377,9 +392,27 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
         continue;
       }
       const float tfar = std::isinf(towards[j].distance) ? kInfinity : towards[j].distance * (1.0f - 1e-4f);
-      shadow.push_back({point, towards[j].direction, tfar, lane, Target::fixed, unshadowed[j] * members});
+      glm::vec3 value = unshadowed[j] * members;
+      if (!filter_light && group.members > 1) {
+        // Highlights of glossy surfaces: every member weighs the light with its
+        // own material, normal and view, so a sharp highlight stays antialiased.
+        if (member_bsdfs.empty())
+          for (int m = group.head; m < spp; ++m) {
+            const std::size_t index = static_cast<std::size_t>(lane * spp + m);
+            if (group_of[index] != group_index) continue;
+            const SurfacePoint& own_surface = samples[index].surface;
+            const Frame own_frame = Frame::from_normal(own_surface.shading_normal);
+            member_bsdfs.emplace_back(own_frame, ShadingBsdf(GltfBsdf{own_surface.base_color, own_surface.metallic, own_surface.roughness},
+                                                             own_frame.to_local(-samples[index].direction)));
+          }
+        value = glm::vec3(0.0f);
+        if (glm::dot(towards[j].direction, surface.geometric_normal) > 0.0f)
+          for (const auto& [own_frame, own_bsdf] : member_bsdfs)
+            value += glm::max(own_bsdf.evaluate(own_frame.to_local(towards[j].direction)).f_cos * towards[j].contribution, glm::vec3(0.0f));
+      }
+      shadow.push_back({point, towards[j].direction, tfar, lane, Target::fixed, value});
     }
-    if (!traced || !(weak_total > 0.0f)) continue;
+    if (!trace_light || !(weak_total > 0.0f)) continue;
     float target = own.get_1d(Slot::light_select) * weak_total;
     for (std::size_t j = 0; j < punctual.size(); ++j) {
       const float weight = luminance(unshadowed[j]);
@@ -387,7 +420,7 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
       if (target < weight || j + 1 == punctual.size()) {
         const float tfar = std::isinf(towards[j].distance) ? kInfinity : towards[j].distance * (1.0f - 1e-4f);
         const glm::vec3 value = unshadowed[j] * (weak_total / weight);
-        if (group.principal) shadow.push_back({point, towards[j].direction, tfar, lane, Target::principal_sampled, value / demodulate});
+        if (filter_light) shadow.push_back({point, towards[j].direction, tfar, lane, Target::principal_sampled, value / demodulate});
         else shadow.push_back({point, towards[j].direction, tfar, lane, Target::fixed, value * members});
         break;
       }
@@ -489,8 +522,9 @@ glm::vec4 compose(const PreviewPixel& pixel, const Terms& filtered) {
   glm::vec3 radiance = pixel.fixed;
   // Missing terms (a principal group with no traced neighbour on its surface): unoccluded, no sampled light.
   if (pixel.members > 0)
-    radiance += static_cast<float>(pixel.members) * (filtered.w < 0.0f ? pixel.ambient
-                                                     : pixel.ambient * filtered.w + pixel.reflectance * glm::vec3(filtered));
+    radiance += static_cast<float>(pixel.members) *
+                (filtered.w < 0.0f ? pixel.ambient
+                                   : pixel.ambient * filtered.w + (pixel.filter_light ? pixel.reflectance * glm::vec3(filtered) : glm::vec3(0.0f)));
   const float n = pixel.count > 0 ? static_cast<float>(pixel.count) : 1.0f;
   return {radiance / n, static_cast<float>(pixel.covered) / n};
 }
