@@ -171,8 +171,8 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
   std::array<PixelSampler, kPacketSize> pixels;
   for (int lane = 0; lane < kPacketSize; ++lane)
     pixels[static_cast<std::size_t>(lane)] = PixelSampler(settings.seed, kernel.frame(), x0 + lane % kBlockSize, y0 + lane / kBlockSize);
-  // The principal groups' occlusion and emitter samples: one 16-point stratified
-  // set over the block (lane = point index), its own scramble per block.
+  // The principal groups' checkerboard rays: one 8-point stratified set over the
+  // block's traced pixels (lane / 2 = point index), its own scramble per block.
   const PixelSampler block_sampler(mix64(settings.seed + 0x5eed0b10c4ULL), kernel.frame(), x0, y0);
   const auto in_frame = [&](int lane) { return x0 + lane % kBlockSize < camera.width && y0 + lane / kBlockSize < camera.height; };
   std::uint64_t rays = 0;

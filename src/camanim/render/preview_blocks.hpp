@@ -9,10 +9,11 @@
 // emission, the sky's ambient and glossy reflection, one ambient-occlusion ray,
 // one emitter sample, and one shadow ray per strong punctual light plus one for
 // the weak rest. For each pixel's principal group (most samples) the occlusion
-// and emitter rays are interleaved over the 4 x 4 block (one stratified
-// 16-point set) and their results are averaged over neighbouring pixels of the
-// same surface (a separable 7-tap cross-bilateral filter on position and
-// normal), so a pixel sees about as many of those rays as its neighbourhood.
+// ray (and on rough dielectrics the emitter and weak-light rays) is traced on a
+// checkerboard (one stratified 8-point set per block) and averaged over
+// neighbouring pixels of the same surface (a separable 7-tap cross-bilateral
+// filter on position and normal), so a pixel sees about as many of those rays
+// as its neighbourhood. docs/rendering.md has the details.
 #pragma once
 
 #include <cstdint>
