@@ -44,4 +44,5 @@ add_subdirectory(cli)
 if(CAMANIM_RENDERING)
   add_subdirectory(farm)  # workers sharing a frame list, and a real Slurm cluster
   add_subdirectory(hostile)
+  add_subdirectory(faults)  # SIGKILL and resume, a full disk, an unwritable output folder
 endif()

@@ -10,6 +10,7 @@
 
 #include "camanim/base/errors.hpp"
 #include "camanim/base/files.hpp"
+#include "camanim/base/process.hpp"
 #include "support/temp_folder.hpp"
 
 using namespace camanim;
@@ -67,6 +68,37 @@ TEST_CASE("files: temporaries that are never committed are removed", "[unit]") {
     CHECK(entries_in(folder.path) == 1);
   }  // an exception would unwind the same way
   CHECK(entries_in(folder.path) == 0);
+}
+
+TEST_CASE("files: temporaries name their writer, and a later run removes those of writers that are gone", "[unit][hostile]") {
+  const TempFolder folder("files_stale");
+  const std::string host = short_host_name();
+  const std::string mine = temporary_file_name("frame_0001", ".png");
+  CHECK(mine.rfind(".frame_0001.tmp-" + host + "-" + std::to_string(::getpid()) + "-", 0) == 0);
+  CHECK(fs::path(mine).extension() == ".png");
+  // Beyond the largest pid_max Linux allows (2^22), so never a running process.
+  const std::string gone = std::to_string((1L << 22) + 1);
+  REQUIRE(process_is_gone((1L << 22) + 1));
+  REQUIRE_FALSE(process_is_gone(::getpid()));
+  const auto touch = [&](const std::string& name) { std::ofstream(folder / name) << "partial"; };
+  touch(mine);                                                    // this live process: kept
+  touch(".frame_0002.tmp-" + host + "-" + gone + "-7.png");       // killed on this host: removed
+  touch(".frame_0002.png.claim.tmp-" + host + "-" + gone + "-0"); // a claim's temporary: removed
+  touch(".frame_0003.tmp-other-node-" + gone + "-1.exr");         // another host, fresh: kept
+  touch(".frame_0004.tmp-other-node-" + gone + "-2.exr");         // another host, old: removed
+  fs::last_write_time(folder / (".frame_0004.tmp-other-node-" + gone + "-2.exr"),
+                      fs::file_time_type::clock::now() - std::chrono::seconds(static_cast<long>(kStaleTemporarySeconds) + 60));
+  touch("frame_0005.tmp-" + host + "-" + gone + "-1.png");        // not hidden: not ours
+  touch(".notes.tmp-" + host + "-x-1.txt");                       // no pid: not ours
+  fs::create_directory(folder / (".dir.tmp-" + host + "-" + gone + "-1"));  // not a file
+  const std::vector<fs::path> removed = remove_stale_temporaries(folder.path);
+  REQUIRE(removed.size() == 3);
+  CHECK(removed[0].filename() == ".frame_0002.png.claim.tmp-" + host + "-" + gone + "-0");
+  CHECK(removed[1].filename() == ".frame_0002.tmp-" + host + "-" + gone + "-7.png");
+  CHECK(removed[2].filename() == ".frame_0004.tmp-other-node-" + gone + "-2.exr");
+  CHECK(entries_in(folder.path) == 5);
+  CHECK(fs::exists(folder / mine));
+  CHECK(remove_stale_temporaries(folder / "missing").empty());
 }
 
 TEST_CASE("files: an unwritable folder is an output error naming the file", "[unit]") {

@@ -36,7 +36,7 @@ class AtomicFiles {
 
   // A fresh temporary in `target`'s folder with the target's extension last,
   // because image writers pick the format by extension:
-  // frame_0001.png -> .frame_0001.tmp-<pid>-<n>.png
+  // frame_0001.png -> .frame_0001.tmp-<host>-<pid>-<n>.png
   std::filesystem::path add(const std::filesystem::path& target);
 
   // Renames every temporary over its target. Throws OutputError naming the target.
@@ -51,6 +51,25 @@ class AtomicFiles {
   std::vector<Entry> entries_;
 };
 
+// A name no other file or process uses, for a file being written that will be
+// renamed to `stem` + `extension`: ".<stem>.tmp-<host>-<pid>-<n><extension>".
+// The writer's host and pid in the name let a later run recognise the
+// temporaries of a killed writer (remove_stale_temporaries).
+std::string temporary_file_name(std::string_view stem, std::string_view extension);
+
+// A temporary whose writer may still be running on another host (or in another
+// pid namespace) is left alone until it is this old: a live writer keeps it fresher.
+inline constexpr double kStaleTemporarySeconds = 3600.0;
+
+// Deletes the temporaries named by temporary_file_name in `folder` (not below
+// it) whose writer is gone: on this host, a pid that no longer runs; anywhere,
+// a file untouched for `stale_after_seconds`. A process killed with SIGKILL
+// while writing leaves its temporary; this is how the next run cleans it.
+// Returns the files deleted; a missing folder or a file that cannot be
+// deleted is skipped, never an error.
+std::vector<std::filesystem::path> remove_stale_temporaries(const std::filesystem::path& folder,
+                                                            double stale_after_seconds = kStaleTemporarySeconds);
+
 // Fails with OutputError "folder: problem" unless files can be created in
 // `folder` or, when it does not exist yet, in its nearest existing ancestor
 // (where create_parent_folders would start). Creates nothing: run it before
@@ -59,6 +78,12 @@ void require_writable_folder(const std::filesystem::path& folder);
 
 // Creates `file`'s parent folders when missing. Throws OutputError naming the folder.
 void create_parent_folders(const std::filesystem::path& file);
+
+// Writes `bytes` to `file` (created or truncated), checking every write and
+// the close, where network file systems report a full disk or quota. Throws
+// OutputError naming `target` (the file the temporary `file` becomes):
+// "frame_0003.png: cannot write the file: No space left on device".
+void write_whole_file(const std::filesystem::path& file, std::string_view bytes, const std::filesystem::path& target);
 
 // Writes `contents` to `file` atomically, creating parent folders. Throws
 // OutputError "file: problem" and leaves no partial file behind.

@@ -9,6 +9,7 @@
 #include <system_error>
 #include <utility>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "camanim/base/name_table.hpp"
@@ -131,10 +132,15 @@ void add_metadata(OIIO::ImageSpec& spec, FrameFormat format,
 
 // Writes one image with OIIO; `data` holds spec.nchannels values of
 // `data_type` per pixel, interleaved. Messages name `target`, not the temporary.
+// OIIO encodes into memory and the bytes are written here, every write checked:
+// OIIO's own file writes can lose a full disk's error at the final flush and
+// leave a truncated file that would then be renamed into place.
 void write_image_file(const fs::path& temporary, const fs::path& target, const OIIO::ImageSpec& spec,
                       OIIO::TypeDesc data_type, const void* data) {
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(temporary.string());
+  OIIO::Filesystem::IOVecOutput encoded;
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(temporary.string(), &encoded);
   if (!out) output_failed(target, first_line(OIIO::geterror(), "no writer for this format"));
+  if (!out->supports("ioproxy")) throw InternalError("write_frame: the " + std::string(out->format_name()) + " writer cannot encode into memory");
   if (!out->open(temporary.string(), spec)) {
     output_failed(target, first_line(out->geterror(), "cannot create the file"));
   }
@@ -146,10 +152,9 @@ void write_image_file(const fs::path& temporary, const fs::path& target, const O
   if (!out->close() || out->has_error()) {
     output_failed(target, first_line(out->geterror(), "cannot finish the file"));
   }
-  // A full disk may only show when the data is flushed; check the size exists.
-  std::error_code error;
-  const auto size = fs::file_size(temporary, error);
-  if (error || size == 0) output_failed(target, "the file was not written completely");
+  const std::vector<unsigned char>& bytes = encoded.buffer();
+  if (bytes.empty()) output_failed(target, "the encoder produced no data");
+  write_whole_file(temporary, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), target);
 }
 
 // --------------------------------------------------------------- pixels

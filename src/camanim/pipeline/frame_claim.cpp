@@ -15,6 +15,8 @@
 #include <sstream>
 
 #include "camanim/base/errors.hpp"
+#include "camanim/base/files.hpp"
+#include "camanim/base/process.hpp"
 
 namespace camanim {
 namespace fs = std::filesystem;
@@ -23,28 +25,6 @@ namespace {
 
 constexpr std::string_view kClaimHeader = "camanim frame claim";
 constexpr std::string_view kClaimSuffix = ".claim";
-
-std::string short_host_name() {
-  char name[256] = {};
-  if (::gethostname(name, sizeof name - 1) != 0) return "unknown";
-  std::string host(name);
-  if (const auto dot = host.find('.'); dot != std::string::npos) host.resize(dot);
-  return host.empty() ? "unknown" : host;
-}
-
-// Field 22 of /proc/PID/stat, the process's start time in clock ticks since
-// boot; 0 when unknown. The command name (field 2) may hold spaces and ')'.
-std::uint64_t process_start_of(long pid) {
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
-  const auto close = text.rfind(')');
-  if (close == std::string::npos) return 0;
-  std::istringstream fields(text.substr(close + 1));
-  std::string field;
-  for (int index = 3; index <= 22 && (fields >> field); ++index)
-    if (index == 22) return std::strtoull(field.c_str(), nullptr, 10);
-  return 0;
-}
 
 double seconds_since(const struct timespec& then) {
   struct timespec now {};
@@ -82,7 +62,7 @@ std::string abandonment(const ClaimInfo& claim, bool parsed, double timeout_seco
     return "no heartbeat for " + std::to_string(age) + " s (timeout " + std::to_string(static_cast<long long>(timeout_seconds)) + " s)";
   if (!parsed || claim.owner.host != this_host) return "";
   // On the owner's own host a dead process is known at once, without waiting for the timeout.
-  if (::kill(static_cast<pid_t>(claim.owner.pid), 0) != 0 && errno == ESRCH)
+  if (process_is_gone(claim.owner.pid))
     return "process " + std::to_string(claim.owner.pid) + " is gone";
   const std::uint64_t start = process_start_of(claim.owner.pid);
   if (start != 0 && claim.owner.process_start != 0 && start != claim.owner.process_start)
@@ -94,13 +74,8 @@ std::string abandonment(const ClaimInfo& claim, bool parsed, double timeout_seco
 // creators succeeds: the contents go to a private name first and link() gives
 // them the public name only if it is free. On NFS a lost reply can make a
 // successful link() report an error; the private file's link count tells.
-bool create_exclusively(const fs::path& file, const std::string& contents, const ClaimOwner& owner) {
-  static std::atomic<int> counter{0};
-  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string at -O3.
-  std::string name = ".";
-  name.append(file.filename().string()).append(".tmp-").append(owner.host).append("-");
-  name.append(std::to_string(owner.pid)).append("-").append(std::to_string(counter++));
-  const fs::path temporary = file.parent_path() / name;
+bool create_exclusively(const fs::path& file, const std::string& contents) {
+  const fs::path temporary = file.parent_path() / temporary_file_name(file.filename().string(), "");
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << contents;
@@ -269,7 +244,7 @@ ClaimAttempt FrameClaims::try_claim(const fs::path& frame_file) {
     }
     const int generation = current ? current->generation + 1 : 0;
     const fs::path file = claim_file_of(frame_file, generation);
-    if (create_exclusively(file, claim_text(owner), owner)) {
+    if (create_exclusively(file, claim_text(owner))) {
       {
         const std::lock_guard lock(mutex_);
         held_.insert(file);

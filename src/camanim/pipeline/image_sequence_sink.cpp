@@ -46,6 +46,11 @@ void ImageSequenceSink::create_folder(const std::vector<int>& frames) const {
   if (!frames.empty()) create_parent_folders(file_of(frames.front()));
 }
 
+std::vector<fs::path> ImageSequenceSink::remove_stale_temporaries(const std::vector<int>& frames) const {
+  if (frames.empty()) return {};
+  return camanim::remove_stale_temporaries(file_of(frames.front()).parent_path());
+}
+
 bool ImageSequenceSink::up_to_date(const ShotFingerprints& fingerprints, int frame) const {
   return read_frame_fingerprint(file_of(frame)) == fingerprints.of(frame);
 }

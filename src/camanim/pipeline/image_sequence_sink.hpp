@@ -35,6 +35,9 @@ class ImageSequenceSink final : public FrameSink {
   std::vector<int> pending(const ShotFingerprints& fingerprints, std::vector<int> frames) const;
   // Once the inputs have loaded: creates the folder of the frames (OutputError when it cannot).
   void create_folder(const std::vector<int>& frames) const;
+  // Deletes, in the frames' folder, the hidden temporaries of writers that were
+  // killed (remove_stale_temporaries in base/files.hpp); returns them.
+  std::vector<std::filesystem::path> remove_stale_temporaries(const std::vector<int>& frames) const;
   // Whether `frame`'s file exists with the fingerprint it would have now.
   bool up_to_date(const ShotFingerprints& fingerprints, int frame) const;
   // Called with each frame number once its file is complete (right after the

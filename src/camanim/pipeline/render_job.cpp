@@ -139,6 +139,9 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
     report.encode_seconds = seconds_since(encode_start);
   };
 
+  // A run killed while writing (SIGKILL, a lost node) leaves a hidden temporary; its writer is gone, so it goes.
+  for (const std::filesystem::path& file : images.remove_stale_temporaries(frames))
+    log << "camanim: removed " << file.string() << ", a temporary whose writer is gone\n";
   // Up-to-date frames are set aside before the scene loads: a finished shot costs no load.
   const std::vector<int> pending = images.pending(ShotFingerprints(plan, images.extra_settings()), frames);
   report.frames_skipped = static_cast<int>(frames.size() - pending.size());
