@@ -130,17 +130,35 @@ void add_metadata(OIIO::ImageSpec& spec, FrameFormat format,
   }
 }
 
+// Fails unless `file` decodes whole: a full disk can cut a file short without
+// any write reporting it (libtiff's TIFFClose returns nothing).
+void require_complete_image(const fs::path& file, const fs::path& target) {
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(file.string());
+  bool complete = in != nullptr;
+  if (in) {
+    const OIIO::ImageSpec& spec = in->spec();
+    std::vector<unsigned char> pixels(spec.image_bytes());
+    complete = in->read_image(0, 0, 0, spec.nchannels, spec.format, pixels.data()) && in->close();
+  }
+  OIIO::geterror();  // clear OIIO's per-thread message
+  if (!complete) output_failed(target, "the file was not written completely (is the disk full?)");
+}
+
 // Writes one image with OIIO; `data` holds spec.nchannels values of
 // `data_type` per pixel, interleaved. Messages name `target`, not the temporary.
-// OIIO encodes into memory and the bytes are written here, every write checked:
-// OIIO's own file writes can lose a full disk's error at the final flush and
-// leave a truncated file that would then be renamed into place.
+// PNG, EXR and JPEG are encoded into memory and the bytes written here, every
+// write checked: OIIO's own file writes can lose a full disk's error at the
+// final flush and leave a truncated file that would then be renamed into place.
+// TIFF goes to the file directly (through OIIO 2.4's memory proxy libtiff
+// writes files that do not read back) and is read back whole instead.
 void write_image_file(const fs::path& temporary, const fs::path& target, const OIIO::ImageSpec& spec,
                       OIIO::TypeDesc data_type, const void* data) {
   OIIO::Filesystem::IOVecOutput encoded;
-  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(temporary.string(), &encoded);
+  const bool in_memory = frame_format(target) != FrameFormat::tiff;
+  std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(temporary.string(), in_memory ? &encoded : nullptr);
   if (!out) output_failed(target, first_line(OIIO::geterror(), "no writer for this format"));
-  if (!out->supports("ioproxy")) throw InternalError("write_frame: the " + std::string(out->format_name()) + " writer cannot encode into memory");
+  if (in_memory && !out->supports("ioproxy"))
+    throw InternalError("write_frame: the " + std::string(out->format_name()) + " writer cannot encode into memory");
   if (!out->open(temporary.string(), spec)) {
     output_failed(target, first_line(out->geterror(), "cannot create the file"));
   }
@@ -151,6 +169,10 @@ void write_image_file(const fs::path& temporary, const fs::path& target, const O
   }
   if (!out->close() || out->has_error()) {
     output_failed(target, first_line(out->geterror(), "cannot finish the file"));
+  }
+  if (!in_memory) {
+    require_complete_image(temporary, target);
+    return;
   }
   const std::vector<unsigned char>& bytes = encoded.buffer();
   if (bytes.empty()) output_failed(target, "the encoder produced no data");
