@@ -60,7 +60,7 @@ std::string shot_settings_text(const ShotPlan& plan, std::string_view extra) {
       .add("scene_index", std::to_string(spec.scene_index));
   if (spec.batches > 1) text.add("batches", std::to_string(spec.batches));
   if (spec.denoise && spec.batches <= 1) text.append(denoise::describe_denoise_settings({}));
-  return text.append(extra).add("version", CAMANIM_VERSION).str();
+  return text.append(extra).add("version", CAMANIM_VERSION).add("pixels", kPixelRevision).str();
 }
 
 std::string frame_fingerprint(const ShotPlan& plan, std::string_view content_hash, int frame, std::string_view extra) {

@@ -116,6 +116,11 @@ int adaptive_min_spp(const RenderSettings& settings);
 // The lighting as one line of "key=value" text: equal text, equal lights.
 std::string describe_lighting(const LightingSettings& lighting);
 
+// The day the renderer's pixels last changed on purpose. Frame fingerprints
+// carry it, so `--skip-existing` re-renders frames an older renderer made; bump it
+// in the commit that rewrites the regression references.
+inline constexpr const char* kPixelRevision = "2026-12-17";
+
 // The settings that change the pixels of `settings.integrator`, as one line of
 // "key=value" text (part of every frame's fingerprint and header): options an
 // integrator never reads, such as --max-bounces for preview, are left out.
