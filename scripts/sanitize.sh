@@ -12,6 +12,7 @@ build_dir="${CAMANIM_SANITIZE_DIR:-$root/build-sanitize}"
 CAMANIM_BUILD_DIR="$build_dir" "$root/scripts/build.sh" -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG" \
   -DCAMANIM_SANITIZE=address,undefined -DCAMANIM_FUZZ=ON "$@"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/scripts/lsan.supp:print_suppressions=0}"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 (cd "$build_dir" && ctest --output-on-failure --parallel "$(nproc)")
