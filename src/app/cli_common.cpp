@@ -22,14 +22,7 @@ bool parse_positive(std::string_view text, int& value) {
 // The command the user named: the deepest subcommand that was parsed.
 const CLI::App* parsed_command(const CLI::App& app) {
   const CLI::App* command = &app;
-  for (bool descended = true; descended;) {
-    descended = false;
-    for (const CLI::App* sub : command->get_subcommands()) {
-      command = sub;
-      descended = true;
-      break;
-    }
-  }
+  while (!command->get_subcommands().empty()) command = command->get_subcommands().front();
   return command;
 }
 
