@@ -5,7 +5,5 @@ if(CAMANIM_RENDERING)
                                   cli_preview.cpp cli_status.cpp cli_farm.cpp cli_encode.cpp cli_denoise.cpp)
 endif()
 target_include_directories(camanim PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(camanim PRIVATE camanim_core CLI11::CLI11 camanim_warnings)
-if(CAMANIM_RENDERING)
-  target_link_libraries(camanim PRIVATE nlohmann_json::nlohmann_json)  # cli_info.cpp and cli_status.cpp --json
-endif()
+# nlohmann-json: --json of lint, info and status.
+target_link_libraries(camanim PRIVATE camanim_core CLI11::CLI11 nlohmann_json::nlohmann_json camanim_warnings)

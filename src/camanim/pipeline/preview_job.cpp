@@ -8,9 +8,11 @@
 
 #include "camanim/base/errors.hpp"
 #include "camanim/overlay/contact_sheet.hpp"
+#include "camanim/overlay/flagged_path.hpp"
 #include "camanim/overlay/path_overlay.hpp"
 #include "camanim/overlay/projection.hpp"
 #include "camanim/pipeline/image_sequence_sink.hpp"
+#include "camanim/pipeline/scene_lint.hpp"
 #include "camanim/pipeline/shot_session.hpp"
 #include "camanim/sequence/frame_list.hpp"
 
@@ -102,6 +104,19 @@ ShotSpec preview_spec(const PreviewJob& job) {
   return spec;
 }
 
+// "frames 10-14, 20" for a warning.
+std::string describe_spans(const std::vector<FrameSpan>& spans) {
+  std::string text = spans.size() == 1 && spans.front().first == spans.front().last ? "frame " : "frames ";
+  for (std::size_t i = 0; i < spans.size(); ++i) {
+    if (i > 0) text += ", ";
+    text += std::to_string(spans[i].first);
+    if (spans[i].last == spans[i].first) continue;
+    text += '-';  // appended apart: GCC 12 warns (-Wrestrict, a false positive) on "-" + string
+    text += std::to_string(spans[i].last);
+  }
+  return text;
+}
+
 // Where review frames go inside OUT.
 fs::path review_frame_pattern(const PreviewJob& job) { return job.output_dir / "frame_####.png"; }
 
@@ -166,6 +181,11 @@ PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log) {
   overlay_options.frustum_depth = 0.03 * glm::length(extent.upper - extent.lower);
   const std::vector<std::string> shot_caption =
       describe_shot(job.shot.scene_file.filename().string(), job.shot.path_file.filename().string(), shot, plot);
+  // Where the path meets the scene (scene-aware lint's collisions and frames inside geometry): drawn red.
+  const std::vector<FrameSpan> colliding = lint_scene(path, shot, session.render_scene().tracer()).colliding;
+  if (!colliding.empty())
+    warn(report, log, located_message(path.source, "", "the path collides with the scene in " + describe_spans(colliding) +
+                                                           " (drawn red); see camanim lint --scene"));
   for (const View& view : views) {
     const FrameBuffer image = session.render_view(view.camera, 0);
     std::size_t inside = 0;
@@ -173,8 +193,10 @@ PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log) {
     if (inside == 0) warn(report, log, "overview_" + view.name + ": the path is entirely outside the view");
     overlay_options.caption = shot_caption;
     overlay_options.caption.front() += "  |  " + view.name + " view";
-    const Canvas overlay = draw_overview_overlay(view.camera, path, shot, plot,
-                                                 path_visibility(session.render_scene().tracer(), view.camera, plot), overlay_options);
+    if (!colliding.empty()) overlay_options.caption.push_back("red: the path collides with the scene (camanim lint --scene)");
+    Canvas overlay = draw_overview_overlay(view.camera, path, shot, plot,
+                                           path_visibility(session.render_scene().tracer(), view.camera, plot), overlay_options);
+    draw_flagged_frames(overlay, view.camera, shot, colliding, std::max(2.5, view.camera.height / 200.0));
     write(job.output_dir / ("overview_" + view.name + ".png"), image, overlay,
           view_metadata(view.camera, settings_text + " view=" + view.name));
   }

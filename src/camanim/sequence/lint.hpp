@@ -27,6 +27,12 @@ struct LintFinding {
   std::string message;  // one line, no file name
 };
 
+// Frames, inclusive: where the scene checks (pipeline/scene_lint.hpp) report a finding.
+struct FrameSpan {
+  int first = 0;
+  int last = 0;
+};
+
 std::vector<LintFinding> lint_path(const CameraPath& path, const LintLimits& limits = {});
 
 }  // namespace camanim
