@@ -57,12 +57,32 @@ cli_test(lint_findings 1 STDOUT "keyframes\\[0\\]->keyframes\\[1\\]: orientation
          ARGS lint tests/cli/data/sharp_turn.json)
 cli_test(lint_bad_input 2 ONE_LINE STDERR "typo.json" ARGS lint tests/cli/data/typo.json)
 
-# Every example path in paths/ is valid and lint-clean.
+cli_test(lint_json 0 STDOUT "\"ok\": true" ARGS lint paths/orbit.json --json)
+
+# Every example path in paths/ is valid and lint-clean, also against the scene it is shot in.
 file(GLOB example_paths CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/paths/*.json)
 foreach(example ${example_paths})
   get_filename_component(example_name ${example} NAME_WE)
   cli_test(lint_paths_${example_name} 0 STDOUT "ok" ARGS lint ${example})
+  if(CAMANIM_RENDERING)
+    cli_test(lint_scene_paths_${example_name} 0 STDOUT "ok \\(.*, in scenes/colonnade.glb\\)"
+             ARGS lint ${example} --scene scenes/colonnade.glb)
+  endif()
 endforeach()
+
+if(CAMANIM_RENDERING)
+  # Scene-aware lint: a walk through a column of the colonnade.
+  cli_test(lint_scene_findings 1 STDOUT "frames 19-21: the path passes through mesh 'column' \\(node 14\\)"
+           ARGS lint tests/cli/data/through_column.json --scene scenes/colonnade.glb)
+  cli_test(lint_scene_json 1 STDOUT "\"check\": \"inside\",[^}]*\"item\": \"frames 20-28\""
+           ARGS lint tests/cli/data/through_column.json --scene scenes/colonnade.glb --json)
+  cli_test(lint_scene_missing 2 ONE_LINE STDERR "no_scene.glb" ARGS lint paths/orbit.json --scene tests/cli/data/no_scene.glb)
+  cli_test(lint_scene_bad_radius 2 ONE_LINE STDERR "--camera-radius: must be in"
+           ARGS lint paths/orbit.json --scene scenes/colonnade.glb --camera-radius -1)
+  cli_test(preview_collision 0 STDERR "warning: .*through_column.json: the path collides with the scene in frames 19-29"
+           ARGS preview scenes/colonnade.glb tests/cli/data/through_column.json -o ${CMAKE_CURRENT_BINARY_DIR}/preview_collision
+           --views top --resolution 160x90 --spp 1 --no-contact-sheet --overwrite)
+endif()
 
 if(CAMANIM_RENDERING)
   set(render_out ${CMAKE_CURRENT_BINARY_DIR}/render_out)

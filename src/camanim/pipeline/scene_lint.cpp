@@ -97,24 +97,27 @@ std::vector<FrameSpan> flagged_runs(const std::vector<bool>& flagged) {
 }
 
 // The sphere swept from frame time t0 (position p0) to t1 (p1), the chord halved
-// while its middle strays from the curve by more than `tolerance`.
+// while its middle strays from the curve by more than `tolerance`. `at_frame`:
+// t0 is the frame's own time (its sphere is the frame's, not the move's).
 void sweep_move(const ShotContext& context, const SceneLintLimits& limits, double tolerance, double t0,
-                const glm::dvec3& p0, double t1, const glm::dvec3& p1, int depth, std::optional<render::SweepHit>& hit,
-                std::uint64_t& rays) {
+                const glm::dvec3& p0, double t1, const glm::dvec3& p1, int depth, bool at_frame,
+                std::optional<render::SweepHit>& hit, std::uint64_t& rays) {
   const double middle_time = 0.5 * (t0 + t1);
   const glm::dvec3 middle = context.shot.sample_at_time(middle_time).pose.position;
   if (depth < limits.max_subdivisions && glm::length(middle - 0.5 * (p0 + p1)) > tolerance) {
-    sweep_move(context, limits, tolerance, t0, p0, middle_time, middle, depth + 1, hit, rays);
-    sweep_move(context, limits, tolerance, middle_time, middle, t1, p1, depth + 1, hit, rays);
+    sweep_move(context, limits, tolerance, t0, p0, middle_time, middle, depth + 1, at_frame, hit, rays);
+    sweep_move(context, limits, tolerance, middle_time, middle, t1, p1, depth + 1, false, hit, rays);
     return;
   }
-  const render::SweepTest test = render::sweep_sphere(context.tracer, p0, p1, limits.camera_radius);
+  render::SweepTest test = render::sweep_sphere(context.tracer, p0, p1, limits.camera_radius);
   rays += test.rays;
   if (!test.hit) return;
+  if (!at_frame) test.hit->swept = true;
   if (!hit) {
     hit = test.hit;
   } else {
     hit->through = hit->through || test.hit->through;
+    hit->swept = hit->swept || test.hit->swept;
   }
 }
 
@@ -130,7 +133,7 @@ std::vector<FrameProbe> probe_frames(const ShotContext& context, const SceneLint
     rays += probe.inside.rays;
     if (f + 1 < count) {
       sweep_move(context, limits, tolerance, shot.frame_time(f), sample.pose.position, shot.frame_time(f + 1),
-                 shot.sample(f + 1).pose.position, 0, probe.move, rays);
+                 shot.sample(f + 1).pose.position, 0, true, probe.move, rays);
     } else {
       // The last frame's own sphere (earlier frames' are the start of their move).
       const render::SweepTest test = render::sweep_sphere(context.tracer, sample.pose.position, sample.pose.position,
@@ -157,12 +160,13 @@ void report_inside(const ShotContext& context, const std::vector<FrameProbe>& pr
 
 void report_collisions(const ShotContext& context, const SceneLintLimits& limits, const std::vector<FrameProbe>& probes,
                        std::vector<SceneFinding>& out) {
-  // The move from frame f to f + 1 flags both frames.
+  // A hit along the move from frame f to f + 1 flags both frames; one of the
+  // sphere round frame f alone flags f.
   std::vector<bool> flagged(probes.size(), false);
   for (std::size_t f = 0; f < probes.size(); ++f) {
     if (!probes[f].move) continue;
     flagged[f] = true;
-    if (f + 1 < probes.size()) flagged[f + 1] = true;
+    if (probes[f].move->swept && f + 1 < probes.size()) flagged[f + 1] = true;
   }
   for (const FrameSpan run : flagged_runs(flagged)) {
     bool through = false;

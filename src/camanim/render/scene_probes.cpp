@@ -102,28 +102,29 @@ InsideTest inside_closed_geometry(const RayTracer& tracer, const glm::dvec3& poi
 
 SweepTest sweep_sphere(const RayTracer& tracer, const glm::dvec3& a, const glm::dvec3& b, double radius) {
   SweepTest test;
-  auto record = [&](double distance, int instance, bool through) {
+  auto record = [&](double distance, int instance, bool through, bool swept) {
     if (!test.hit) test.hit = SweepHit{};
     if (through) test.hit->through = true;
+    if (swept) test.hit->swept = true;
     if (test.hit->instance < 0 || distance < test.hit->distance) {
       test.hit->distance = distance;
       test.hit->instance = instance;
     }
   };
-  auto cast = [&](const glm::dvec3& origin, const glm::vec3& direction, double length, double distance_offset,
-                  bool through) {
+  enum class Line { radial, offset, centre };
+  auto cast = [&](const glm::dvec3& origin, const glm::vec3& direction, double length, Line line) {
     TraceHit hit;
     ++test.rays;
     if (tracer.intersect(glm::vec3(origin), direction, 0.0f, static_cast<float>(length), hit))
-      record(distance_offset + hit.t, hit.target.instance, through);
+      record(line == Line::radial ? 0.0 : hit.t, hit.target.instance, line == Line::centre, line != Line::radial);
   };
   if (radius > 0.0)
-    for (const glm::vec3& direction : clearance_directions()) cast(a, direction, radius, 0.0, false);
+    for (const glm::vec3& direction : clearance_directions()) cast(a, direction, radius, Line::radial);
   const glm::dvec3 delta = b - a;
   const double length = glm::length(delta);
   if (!(length > 1e-9)) return test;
   const glm::dvec3 direction = delta / length;
-  cast(a, glm::vec3(direction), length, 0.0, true);
+  cast(a, glm::vec3(direction), length, Line::centre);
   if (radius > 0.0) {
     // An orthonormal frame round the segment.
     const glm::dvec3 helper = std::abs(direction.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
@@ -131,7 +132,7 @@ SweepTest sweep_sphere(const RayTracer& tracer, const glm::dvec3& a, const glm::
     const glm::dvec3 v = glm::cross(direction, u);
     for (int k = 0; k < kSweepOffsetRays; ++k) {
       const double angle = 2.0 * std::numbers::pi * k / kSweepOffsetRays;
-      cast(a + radius * (std::cos(angle) * u + std::sin(angle) * v), glm::vec3(direction), length, 0.0, false);
+      cast(a + radius * (std::cos(angle) * u + std::sin(angle) * v), glm::vec3(direction), length, Line::offset);
     }
   }
   return test;

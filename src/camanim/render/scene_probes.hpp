@@ -46,6 +46,7 @@ inline constexpr int kClearanceRays = 14;
 
 struct SweepHit {
   bool through = false;  // the centre line crosses geometry
+  bool swept = false;    // a line along the move (centre or offset) hits, not only the sphere round a
   double distance = 0.0;  // from a, along a-b, of the first hit of any ray
   int instance = -1;      // what was hit
 };
