@@ -37,11 +37,13 @@ struct Reported {
   int nearest_key = -1;
 };
 
+#if CAMANIM_RENDERING
 std::string fixed_seconds(double seconds) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f s", seconds);
   return text;
 }
+#endif
 
 nlohmann::json lint_json(const CameraPath& path, const std::string& scene, const std::vector<Reported>& findings) {
   nlohmann::json list = nlohmann::json::array();
