@@ -80,11 +80,34 @@ struct TracedScene {
   }
 };
 
+// A path (JSON text) shot and checked against a scene.
+struct Linted {
+  CameraPath path;
+  std::unique_ptr<Shot> shot;
+  SceneLintReport report;
+};
+
+Linted lint_text(const TracedScene& scene, const std::string& text, const SceneLintLimits& limits = {}) {
+  Linted linted{parse_path_text(text, "scene_lint.json"), nullptr, {}};
+  linted.shot = std::make_unique<Shot>(linted.path);
+  linted.report = lint_scene(linted.path, *linted.shot, *scene.tracer, limits);
+  return linted;
+}
+
 std::vector<SceneFinding> of_check(const SceneLintReport& report, const std::string& check) {
   std::vector<SceneFinding> out;
   for (const SceneFinding& finding : report.findings)
     if (finding.check == check) out.push_back(finding);
   return out;
+}
+
+// The report's one finding of `check`, which must span every frame of the shot.
+SceneFinding whole_shot_finding(const SceneLintReport& report, const std::string& check, const Shot& shot) {
+  const auto found = of_check(report, check);
+  REQUIRE(found.size() == 1);
+  CHECK(found.front().frames.first == 0);
+  CHECK(found.front().frames.last == shot.frame_count() - 1);
+  return found.front();
 }
 
 void print(const SceneLintReport& report) {
@@ -160,10 +183,7 @@ TEST_CASE("scene lint: a camera inside closed geometry, but not in an open mesh 
     const TracedScene scene({{"block", make_box({0.0f, 1.5f, 0.0f}, {3.0f, 3.0f, 3.0f})}});
     const SceneLintReport report = lint_scene(path, shot, *scene.tracer);
     print(report);
-    const auto inside = of_check(report, kCheckInside);
-    REQUIRE(inside.size() == 1);
-    CHECK(inside.front().frames.first == 0);
-    CHECK(inside.front().frames.last == shot.frame_count() - 1);
+    whole_shot_finding(report, kCheckInside, shot);
     // What a camera inside a solid sees is not reported on top.
     CHECK(of_check(report, kCheckCoverage).empty());
     CHECK(of_check(report, kCheckNearClip).empty());
@@ -190,38 +210,26 @@ TEST_CASE("scene lint: the camera radius decides a near miss", "[render][lint]")
   limits.camera_radius = 0.1;
   const SceneLintReport wide = lint_scene(path, shot, *scene.tracer, limits);
   print(wide);
-  const auto touching = of_check(wide, kCheckCollision);
-  REQUIRE(touching.size() == 1);
-  CHECK(touching.front().frames.first == 0);
-  CHECK(touching.front().frames.last == shot.frame_count() - 1);
-  CHECK(touching.front().message.find("comes closer than its radius") != std::string::npos);
+  CHECK(whole_shot_finding(wide, kCheckCollision, shot).message.find("comes closer than its radius") != std::string::npos);
   limits.camera_radius = 0.05;
   CHECK(of_check(lint_scene(path, shot, *scene.tracer, limits), kCheckCollision).empty());
 }
 
 TEST_CASE("scene lint: a view of the sky alone is flagged, as one range", "[render][lint]") {
   const TracedScene scene({{"ground", make_ground(50.0f, 0.0f)}});
-  const CameraPath sky = parse_path_text(R"({"fps": 12, "resolution": [320, 180], "keyframes": [
+  const Linted sky = lint_text(scene, R"({"fps": 12, "resolution": [320, 180], "keyframes": [
       {"time": 0, "position": [0, 2, 0], "look_at": [0, 12, -10]},
-      {"time": 2, "position": [2, 2, 0], "look_at": [2, 13, -10]}]})", "sky.json");
-  const Shot sky_shot(sky);
-  const SceneLintReport report = lint_scene(sky, sky_shot, *scene.tracer);
-  print(report);
-  const auto empty = of_check(report, kCheckCoverage);
-  REQUIRE(empty.size() == 1);
-  CHECK(empty.front().frames.first == 0);
-  CHECK(empty.front().frames.last == sky_shot.frame_count() - 1);
-  CHECK(empty.front().message.find("covers at most 0%") != std::string::npos);
-  CHECK(report.findings.size() == 1);
+      {"time": 2, "position": [2, 2, 0], "look_at": [2, 13, -10]}]})");
+  print(sky.report);
+  CHECK(whole_shot_finding(sky.report, kCheckCoverage, *sky.shot).message.find("covers at most 0%") != std::string::npos);
+  CHECK(sky.report.findings.size() == 1);
 
   // Looking down at the ground from above: clean.
-  const CameraPath ground = parse_path_text(R"({"fps": 12, "resolution": [320, 180], "keyframes": [
+  const Linted ground = lint_text(scene, R"({"fps": 12, "resolution": [320, 180], "keyframes": [
       {"time": 0, "position": [0, 2, 0], "look_at": [0, 0, -6]},
-      {"time": 2, "position": [2, 2, 0], "look_at": [2, 0, -6]}]})", "ground.json");
-  const Shot ground_shot(ground);
-  const SceneLintReport clean = lint_scene(ground, ground_shot, *scene.tracer);
-  print(clean);
-  CHECK(clean.findings.empty());
+      {"time": 2, "position": [2, 2, 0], "look_at": [2, 0, -6]}]})");
+  print(ground.report);
+  CHECK(ground.report.findings.empty());
 }
 
 TEST_CASE("scene lint: geometry in view closer than the near clearance", "[render][lint]") {
