@@ -24,3 +24,10 @@ if(CAMANIM_RENDERING)
   target_compile_features(texture_filters PRIVATE cxx_std_20)
   target_link_libraries(texture_filters PRIVATE camanim_core CLI11::CLI11 OpenImageIO::OpenImageIO camanim_warnings)
 endif()
+
+# frame_look: display statistics of frames under each tone map and exposure (docs/output.md).
+if(CAMANIM_RENDERING)
+  add_executable(frame_look ${CMAKE_CURRENT_LIST_DIR}/frame_look.cpp)
+  target_compile_features(frame_look PRIVATE cxx_std_20)
+  target_link_libraries(frame_look PRIVATE camanim_core CLI11::CLI11 camanim_warnings)
+endif()

@@ -14,7 +14,7 @@
 using namespace camanim;
 
 TEST_CASE("DisplayQuantizer8 matches display_encode and rounding exactly", "[unit]") {
-  const ToneMap tone_map = GENERATE(ToneMap::none, ToneMap::aces, ToneMap::reinhard);
+  const ToneMap tone_map = GENERATE(ToneMap::none, ToneMap::agx, ToneMap::aces, ToneMap::reinhard);
   const double exposure = GENERATE(0.0, -1.5, 2.25);
   const DisplayQuantizer8 quantize(tone_map, exposure);
   // display_encode() in float arithmetic is monotone except at rare single
@@ -61,7 +61,7 @@ TEST_CASE("DisplayQuantizer8 matches display_encode and rounding exactly", "[uni
 }
 
 TEST_CASE("DisplayQuantizer8's bucket table gives the codes of its binary search", "[unit]") {
-  const ToneMap tone_map = GENERATE(ToneMap::none, ToneMap::aces, ToneMap::reinhard);
+  const ToneMap tone_map = GENERATE(ToneMap::none, ToneMap::agx, ToneMap::aces, ToneMap::reinhard);
   const double exposure = GENERATE(0.0, -8.0, 6.5);
   const DisplayQuantizer8 quantize(tone_map, exposure);
   int mismatches = 0;

@@ -127,7 +127,7 @@ TEST_CASE("image: tone map names round trip through the table", "[unit][image]")
     CHECK_FALSE(info.help.empty());
   }
   CHECK_FALSE(parse_tone_map("filmic").has_value());
-  CHECK(OutputSettings{}.tone_map == ToneMap::aces);
+  CHECK(OutputSettings{}.tone_map == ToneMap::agx);
 }
 
 TEST_CASE("image: sRGB OETF and tone maps at known points", "[unit][image]") {
@@ -215,7 +215,8 @@ TEST_CASE("image: tone maps and exposure reach the LDR pixels", "[unit][image]")
   CHECK(values[1] == std::lround(reference_srgb(0.5) * 255.0));
   CHECK(values[2] == std::lround(reference_srgb(6.0 / 7.0) * 255.0));
 
-  settings = OutputSettings{};  // aces by default
+  settings = OutputSettings{};
+  settings.tone_map = ToneMap::aces;
   write_frame(dir / "a.png", buffer, settings, example_metadata());
   CHECK(read_integers(dir / "a.png", 8)[0] == std::lround(reference_srgb(2.54 / 3.16) * 255.0));
 }
@@ -305,7 +306,7 @@ TEST_CASE("image: metadata is stored in PNG text chunks and read back", "[unit][
   CHECK(metadata.at("camanim:vfov") == "40");
   CHECK(metadata.at("camanim:fingerprint") == "0123456789abcdef");
   CHECK(metadata.at("camanim:settings") == "spp=4 size=4x2\nsecond line");
-  CHECK(metadata.at("camanim:transform") == "exposure_ev=0 tone_map=aces oetf=srgb bits=8");
+  CHECK(metadata.at("camanim:transform") == "exposure_ev=0 tone_map=agx oetf=srgb bits=8");
   CHECK(metadata.at("camanim:version") == CAMANIM_VERSION);
   CHECK(metadata.at("Software") == std::string("camanim ") + CAMANIM_VERSION);
   CHECK(read_frame_fingerprint(file) == std::optional<std::string>("0123456789abcdef"));

@@ -213,7 +213,7 @@ TEST_CASE("overlay: write_frame composites the overlay over the tone-mapped fram
   int width = 0, height = 0, channels = 0;
   const std::vector<std::uint8_t> pixels = read_image(dir / "frame.png", width, height, channels);
   REQUIRE(pixels.size() == 12);
-  const float base = display_encode(0.18f, ToneMap::aces, 0.0);
+  const float base = display_encode(0.18f, settings.tone_map, 0.0);
   CHECK(int(pixels[0]) == std::lround(base * 255.0f));      // no overlay: the frame unchanged
   CHECK(int(pixels[3]) == 255);                              // opaque overlay replaces it
   CHECK(int(pixels[4]) == 0);

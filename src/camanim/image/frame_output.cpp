@@ -18,6 +18,7 @@
 #include "camanim/base/errors.hpp"
 #include "camanim/base/files.hpp"
 #include "camanim/base/text.hpp"
+#include "camanim/image/agx_view.hpp"
 #include "camanim/image/canvas.hpp"
 #include "camanim/image/display_quantizer.hpp"
 #include "camanim/image/srgb.hpp"
@@ -205,9 +206,12 @@ void check_size(const std::vector<float>& values, std::size_t pixels, std::size_
 
 // 8-bit colour without an overlay, the common case, read straight from the
 // frame: a non-finite value counts and gives 0, as sanitise() would make it,
-// and the table quantiser gives the codes without a pow() per channel.
+// and the table quantiser gives the codes without a pow() per channel. With
+// `agx`, the view runs per pixel first (with the exposure `agx_gain`) and the
+// quantiser only encodes sRGB.
 std::size_t encode_ldr8(const std::vector<float>& rgba, std::size_t pixels, int out_channels,
-                        const DisplayQuantizer8& quantize, bool unassociate, std::vector<std::uint8_t>& out) {
+                        const DisplayQuantizer8& quantize, const AgxView* agx, float agx_gain, bool unassociate,
+                        std::vector<std::uint8_t>& out) {
   out.resize(pixels * static_cast<std::size_t>(out_channels));
   std::size_t nonfinite = 0;
   for (std::size_t p = 0; p < pixels; ++p) {
@@ -221,7 +225,15 @@ std::size_t encode_ldr8(const std::vector<float>& rgba, std::size_t pixels, int 
     const float alpha = std::clamp(in[3], 0.0f, 1.0f);
     const float scale = unassociate && alpha > 0.0f ? 1.0f / alpha : 1.0f;
     std::uint8_t* o = &out[p * static_cast<std::size_t>(out_channels)];
-    for (int c = 0; c < 3; ++c) o[c] = quantize(in[c] * scale);
+    if (agx) {
+      const float gain = scale * agx_gain;
+      const float exposed[3] = {in[0] * gain, in[1] * gain, in[2] * gain};
+      float display_linear[3];
+      agx->apply(exposed, display_linear);
+      for (int c = 0; c < 3; ++c) o[c] = quantize(display_linear[c]);
+    } else {
+      for (int c = 0; c < 3; ++c) o[c] = quantize(in[c] * scale);
+    }
     if (out_channels == 4) o[3] = static_cast<std::uint8_t>(std::lround(alpha * 255.0f));
   }
   return nonfinite;
@@ -239,8 +251,9 @@ void encode_ldr(const std::vector<float>& rgba, std::size_t pixels, int out_chan
     // PNG/TIFF alpha is unassociated: divide coverage back out of the colour.
     const float scale = unassociate && alpha > 0.0f ? 1.0f / alpha : 1.0f;
     Out* o = &out[p * static_cast<std::size_t>(out_channels)];
+    const float unassociated[3] = {in[0] * scale, in[1] * scale, in[2] * scale};
     float display[3];
-    for (int c = 0; c < 3; ++c) display[c] = display_encode(in[c] * scale, settings.tone_map, settings.exposure_ev);
+    display_encode_rgb(unassociated, settings.tone_map, settings.exposure_ev, display);
     if (overlay) {
       // Premultiplied display-referred "over"; without alpha output the frame is over black.
       const float* top = &overlay->rgba[4 * p];
@@ -374,6 +387,7 @@ float tone_map_value(float exposed, ToneMap tone_map) {
   const float x = exposed > 0.0f ? exposed : 0.0f;  // also maps NaN to 0
   switch (tone_map) {
     case ToneMap::none: return std::min(x, 1.0f);
+    case ToneMap::agx: return agx_view().curve(x);
     case ToneMap::aces: {
       // Narkowicz, "ACES Filmic Tone Mapping Curve" (2015), a rational fit of
       // the ACES RRT + sRGB ODT; applied as published, without his 0.6 pre-scale.
@@ -401,6 +415,17 @@ float display_encode(float linear, ToneMap tone_map, double exposure_ev) {
   return srgb_oetf(tone_map_value(exposed, tone_map));
 }
 
+void display_encode_rgb(const float linear[3], ToneMap tone_map, double exposure_ev, float display[3]) {
+  if (tone_map != ToneMap::agx) {
+    for (int c = 0; c < 3; ++c) display[c] = display_encode(linear[c], tone_map, exposure_ev);
+    return;
+  }
+  const float gain = static_cast<float>(std::exp2(exposure_ev));
+  const float exposed[3] = {linear[0] * gain, linear[1] * gain, linear[2] * gain};
+  agx_view().apply(exposed, display);
+  for (int c = 0; c < 3; ++c) display[c] = srgb_oetf(display[c]);
+}
+
 WriteReport write_frame(const fs::path& file, const FrameBuffer& buffer, const OutputSettings& settings,
                         const FrameMetadata& metadata) {
   return FrameWriter().write(file, buffer, settings, metadata, nullptr);
@@ -419,11 +444,15 @@ struct FrameWriter::Scratch {
   std::vector<std::uint8_t> bytes;    // 8-bit pixels, or an EXR's pixels in its own formats
   std::vector<std::uint16_t> words;   // 16-bit pixels
 
+  // The agx view runs before the quantiser, which then only encodes sRGB.
   const DisplayQuantizer8& quantizer_for(const OutputSettings& settings) {
-    if (!quantizer || tone_map != settings.tone_map || exposure_ev != settings.exposure_ev) {
-      quantizer.emplace(settings.tone_map, settings.exposure_ev);
-      tone_map = settings.tone_map;
-      exposure_ev = settings.exposure_ev;
+    const bool agx = settings.tone_map == ToneMap::agx;
+    const ToneMap wanted_tone_map = agx ? ToneMap::none : settings.tone_map;
+    const double wanted_exposure = agx ? 0.0 : settings.exposure_ev;
+    if (!quantizer || tone_map != wanted_tone_map || exposure_ev != wanted_exposure) {
+      quantizer.emplace(wanted_tone_map, wanted_exposure);
+      tone_map = wanted_tone_map;
+      exposure_ev = wanted_exposure;
     }
     return *quantizer;
   }
@@ -551,8 +580,10 @@ WriteReport FrameWriter::write(const fs::path& file, const FrameBuffer& buffer, 
     write_image_file(temporary, file, spec, pixel_type, scratch.words.data());
   } else {
     if (direct_8bit)
-      report.nonfinite_values =
-          encode_ldr8(rgba, pixels, channels, scratch.quantizer_for(settings), alpha, scratch.bytes);
+      report.nonfinite_values = encode_ldr8(
+          rgba, pixels, channels, scratch.quantizer_for(settings),
+          settings.tone_map == ToneMap::agx ? &agx_view() : nullptr,
+          static_cast<float>(std::exp2(settings.exposure_ev)), alpha, scratch.bytes);
     else
       encode_ldr<std::uint8_t>(rgba, pixels, channels, settings, alpha, overlay, scratch.bytes);
     write_image_file(temporary, file, spec, pixel_type, scratch.bytes.data());

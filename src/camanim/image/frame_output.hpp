@@ -1,9 +1,10 @@
 // Writing rendered frames: linear scene-referred buffers to PNG, JPEG, TIFF
 // (exposure, tone map, sRGB) or OpenEXR (linear), atomically, with metadata.
 //
-// The display transform for 8/16-bit outputs, per colour channel (docs/output.md):
+// The display transform for 8/16-bit outputs (docs/output.md):
 //   1. exposure   x = max(0, c * 2^exposure_ev)
-//   2. tone map   none: min(x, 1); aces: Narkowicz 2015,
+//   2. tone map   agx: camanim's AgX-style view across the channels (agx_view.hpp);
+//                 the others per channel: none: min(x, 1); aces: Narkowicz 2015,
 //                 (x (2.51 x + 0.03)) / (x (2.43 x + 0.59) + 0.14) clamped to [0, 1];
 //                 reinhard: x / (1 + x)
 //   3. sRGB OETF  12.92 y for y <= 0.0031308, else 1.055 y^(1/2.4) - 0.055
@@ -29,7 +30,7 @@ namespace camanim {
 
 struct Canvas;  // image/canvas.hpp
 
-enum class ToneMap { none, aces, reinhard };
+enum class ToneMap { none, agx, aces, reinhard };
 
 struct ToneMapInfo {
   ToneMap value;
@@ -37,9 +38,11 @@ struct ToneMapInfo {
   std::string_view help;
 };
 
-inline constexpr std::array<ToneMapInfo, 3> kToneMaps{{
+inline constexpr std::array<ToneMapInfo, 4> kToneMaps{{
     {ToneMap::none, "none", "clamp to [0, 1]: exact for values already in display range"},
-    {ToneMap::aces, "aces", "Narkowicz's fitted ACES filmic curve (the default): soft highlights, more contrast"},
+    {ToneMap::agx, "agx",
+     "AgX-style view (the default): 16.5 stops, soft shoulder, bright colours go to white without hue skews"},
+    {ToneMap::aces, "aces", "Narkowicz's fitted ACES filmic curve per channel: more contrast, saturated highlights"},
     {ToneMap::reinhard, "reinhard", "x / (1 + x) per channel: gentle, never clips, flattens contrast"},
 }};
 
@@ -47,7 +50,7 @@ std::string_view to_string(ToneMap tone_map);
 std::optional<ToneMap> parse_tone_map(std::string_view name);
 
 struct OutputSettings {
-  ToneMap tone_map = ToneMap::aces;  // 8/16-bit outputs only; EXR is never tone mapped
+  ToneMap tone_map = ToneMap::agx;  // 8/16-bit outputs only; EXR is never tone mapped
   double exposure_ev = 0.0;          // colour is multiplied by 2^exposure_ev (all formats)
   // 0 = the format's default: 8 for png/jpg/tif, 16 (half) for exr.
   // png and tif also allow 16; exr allows 32 (float); jpg only 8.
@@ -85,8 +88,10 @@ void validate_output_settings(const std::filesystem::path& file, const OutputSet
 // Where an LDR frame's AOV goes: frame_0001.png + "depth" -> frame_0001.depth.exr.
 std::filesystem::path aov_path(const std::filesystem::path& frame_file, std::string_view aov);
 
-// The display transform of one colour channel, steps 1-3 of the header comment
-// for an unassociated linear value; the result is in [0, 1]. NaN gives 0.
+// The display transform of one pixel, steps 1-3 of the header comment for
+// unassociated linear values; results are in [0, 1]. NaN gives 0.
+void display_encode_rgb(const float linear[3], ToneMap tone_map, double exposure_ev, float display[3]);
+// The same for one channel of a grey pixel (exact for the per-channel tone maps).
 float display_encode(float linear, ToneMap tone_map, double exposure_ev);
 float tone_map_value(float exposed, ToneMap tone_map);  // step 2 only; step 3 is srgb_oetf() (srgb.hpp)
 

@@ -7,11 +7,15 @@
 
 namespace camanim::render {
 
+// Half as bright as before 2026-12-17: the sky's irradiance on open ground is
+// then 0.78 (luminance), against 3.15 from the colonnade's sun and 2.4 from the
+// default sun, 3-4 to 1 (a clear day is 3-8 to 1), so sun shadows read instead
+// of being filled in by the sky (docs/output.md, the default look).
 glm::vec3 sky_radiance(const glm::vec3& direction) {
   const float y = direction.y;
-  const glm::vec3 zenith(0.22f, 0.42f, 0.85f);
-  const glm::vec3 horizon(0.85f, 0.9f, 1.0f);
-  const glm::vec3 ground(0.28f, 0.26f, 0.24f);
+  const glm::vec3 zenith(0.11f, 0.21f, 0.425f);
+  const glm::vec3 horizon(0.425f, 0.45f, 0.5f);
+  const glm::vec3 ground(0.14f, 0.13f, 0.12f);
   if (y >= 0.0f) return glm::mix(horizon, zenith, std::pow(y, 0.45f));
   return glm::mix(horizon * 0.6f, ground, std::min(1.0f, -y * 6.0f));
 }
