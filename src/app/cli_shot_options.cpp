@@ -69,6 +69,11 @@ void apply_shot_options(ShotOptions& o) {
   if (!adaptive.enabled && (adaptive.min_spp > 0 || adaptive.time_limit > 0.0 || o.max_spp > 0))
     throw InputError(located_message("", adaptive.min_spp > 0 ? "--min-spp" : o.max_spp > 0 ? "--max-spp" : "--time-limit",
                                      "only applies with --adaptive"));
+  shot.shutter.position = *parse_shutter_position(o.shutter_position);
+  std::string curve_problem;
+  const std::optional<ShutterCurve> curve = parse_shutter_curve(o.shutter_curve, curve_problem);
+  if (!curve) throw InputError(located_message("", "--shutter-curve", curve_problem));
+  shot.shutter.curve = *curve;
   if (o.no_default_sun) shot.settings.lighting.default_sun = false;
   if (!o.pixel.empty()) o.job.pixel = parse_pair(o.pixel, ',', "--pixel");
   o.job.output.overlay_path = o.overlay == "path";
@@ -115,6 +120,23 @@ void add_shot_options(CLI::App* command, ShotOptions& options) {
   command->add_option("--max-bounces", shot.settings.max_bounces, "Path tracing: scattering events per path")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
+  command->add_option("--shutter", shot.shutter.open,
+                      "Motion blur: the fraction of the frame interval the shutter is open (0.5 = a 180-degree "
+                      "shutter; 0 = none, the default); every camera sample takes its pose from the path at its own "
+                      "time within the exposure")
+      ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--shutter-position", o->shutter_position,
+                      "Where the exposure sits around the frame's time: " + names(kShutterPositions))
+      ->check(CLI::IsMember(name_list(kShutterPositions)))
+      ->capture_default_str();
+  command->add_option("--shutter-curve", o->shutter_curve,
+                      "How light is weighted over the opening: box, triangle, or weights at evenly spaced times "
+                      "from opening to closing, e.g. 0,1,1,0 (linear between them)")
+      ->capture_default_str();
+  command->add_option("--rolling-shutter", shot.shutter.rolling,
+                      "Rolling shutter: rows open one after another over this fraction of the frame interval, the "
+                      "top row first (0 = a global shutter, the default); combines with --shutter")
+      ->check(CLI::Range(0.0, 1.0));
   command->add_option("--threads", shot.threads, "Worker threads (0 = all cores); never changes the pixels")
       ->check(CLI::Range(0, 4096))
       ->capture_default_str();

@@ -26,6 +26,8 @@ struct ShotOptions {
   std::vector<float> environment_color;
   std::string pixel;
   std::string overlay;
+  std::string shutter_position{to_string(job.shot.shutter.position)};
+  std::string shutter_curve = "box";
   int max_spp = 0;
   bool no_default_sun = false;
 };

@@ -1,1 +1,1 @@
-target_sources(camanim_tests PRIVATE test_path_file.cpp)
+target_sources(camanim_tests PRIVATE test_path_file.cpp test_path_lens.cpp)

@@ -1,2 +1,2 @@
 target_sources(camanim_tests PRIVATE test_render_job.cpp test_preview_job.cpp test_shot_session.cpp test_frame_claim.cpp
-                                     test_shot_status.cpp test_write_queue.cpp)
+                                     test_shot_status.cpp test_write_queue.cpp test_motion_blur.cpp test_lens_keys.cpp)

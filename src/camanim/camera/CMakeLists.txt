@@ -1,1 +1,1 @@
-target_sources(camanim_core PRIVATE frame_camera.cpp look_at.cpp)
+target_sources(camanim_core PRIVATE camera_motion.cpp frame_camera.cpp look_at.cpp shutter.cpp)

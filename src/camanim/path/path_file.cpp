@@ -8,8 +8,10 @@
 #include "camanim/base/errors.hpp"
 #include "camanim/base/files.hpp"
 #include "camanim/base/json_fields.hpp"
+#include "camanim/base/name_table.hpp"
 #include "camanim/base/text.hpp"
 #include "camanim/camera/look_at.hpp"
+#include "camanim/path/path_lens.hpp"
 
 namespace camanim {
 
@@ -90,7 +92,8 @@ PathKeyframe parse_keyframe(const Json& value, std::size_t index, const CameraPa
                             std::vector<std::string>& warnings) {
   const std::string item = "keyframes[" + std::to_string(index) + "]";
   const JsonObject reader(value, path.source, item,
-                          {"time", "position", "rotation", "look_at", "up", "roll", "vfov", "name"});
+                          {"time", "position", "rotation", "look_at", "up", "roll", "vfov", "name", "focus_distance",
+                           "aperture_radius", "f_stop"});
   PathKeyframe keyframe;
   if (!reader.has("time")) reader.fail("time", "missing");
   if (!reader.has("position")) reader.fail("position", "missing");
@@ -128,6 +131,7 @@ PathKeyframe parse_keyframe(const Json& value, std::size_t index, const CameraPa
     keyframe.key.rotation = look_at_rotation(keyframe.key.position, target, keyframe.up, keyframe.roll_degrees);
   }
 
+  parse_key_lens(reader, keyframe);
   keyframe.vfov_given = reader.has("vfov");
   keyframe.key.vfov_degrees = keyframe.vfov_given ? reader.number("vfov") : path.default_vfov;
   if (keyframe.vfov_given && !(keyframe.key.vfov_degrees > 0.0 && keyframe.key.vfov_degrees < 180.0))
@@ -208,7 +212,8 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
   path.source = source;
   const JsonObject reader(top, source, "",
                           {"$schema", "description", "fps", "resolution", "ends", "timing", "vfov", "period",
-                             "rotation_tangents", "aperture_radius", "focus_distance", "track", "keyframes"});
+                             "rotation_tangents", "aperture_radius", "focus_distance", "f_stop", "focus", "track",
+                             "keyframes"});
   path.fps = reader.number_or("fps", path.fps);
   if (!(path.fps > 0.0 && path.fps <= kMaxFps))
     reader.fail("fps", "must be in (0, " + format_double(kMaxFps) + "], got " + format_double(path.fps));
@@ -229,14 +234,7 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
   path.default_vfov = reader.number_or("vfov", path.default_vfov);
   if (!(path.default_vfov > 0.0 && path.default_vfov < 180.0))
     reader.fail("vfov", "must be in (0, 180) degrees, got " + format_double(path.default_vfov));
-  path.aperture_radius = reader.number_or("aperture_radius", 0.0, -kMaxPathCoordinate, kMaxPathCoordinate);
-  if (path.aperture_radius < 0.0) reader.fail("aperture_radius", "must be >= 0 metres");
-  path.focus_distance = reader.number_or("focus_distance", 0.0, -kMaxPathCoordinate, kMaxPathCoordinate);
-  if (path.aperture_radius > 0.0 && !(path.focus_distance > 0.0))
-    reader.fail("focus_distance", "must be > 0 metres when aperture_radius is set");
-  if (path.aperture_radius > 0.0 && path.focus_distance < kMinFocusDistance)
-    reader.fail("focus_distance", "must be at least " + format_double(kMinFocusDistance) + " metres, got " +
-                                      format_double(path.focus_distance));
+  parse_path_lens(reader, path);
 
   if (!reader.has("keyframes")) reader.fail("keyframes", "missing");
   const Json& keys = reader.at("keyframes");
@@ -251,6 +249,7 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
     reader.fail("keyframes", "ends '" + std::string(to_string(path.track.ends)) + "' needs at least " +
                                  std::to_string(needed) + " keyframes, got " + std::to_string(path.keyframes.size()));
   check_times(path);
+  check_lens(reader, path);
   warn_w_first_rotations(path);
   if (reader.has("track")) {
     const std::string track = reader.string("track");
@@ -280,6 +279,10 @@ CameraPath parse_path_text(std::string_view json_text, const std::string& source
   check_shot(path);
   return path;
 }
+
+std::string_view to_string(FocusMode mode) { return name_in(kFocusModes, mode); }
+
+std::optional<FocusMode> parse_focus_mode(std::string_view name) { return value_in(kFocusModes, name); }
 
 CameraPath load_path_file(const std::filesystem::path& file) {
   return parse_path_text(read_input_file(file, "path file"), file.string());

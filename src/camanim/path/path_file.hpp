@@ -2,6 +2,7 @@
 // validating them, and turning the keyframes into a CameraTrack's keys.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -27,6 +28,32 @@ inline constexpr double kMinLookAtDistance = 1e-9;
 // Thin-lens focus distances below this (metres) are not a lens.
 inline constexpr double kMinFocusDistance = 1e-6;
 
+// f-stops accepted, and the sensor an f-stop's focal length refers to: the
+// height of a full-frame 36 x 24 mm sensor, so focal = 12 mm / tan(vfov / 2)
+// and the aperture radius = focal / (2 f_stop).
+inline constexpr double kMinFStop = 0.5;
+inline constexpr double kMaxFStop = 1024.0;
+inline constexpr double kSensorHeightMetres = 0.024;
+
+// Where a thin lens focuses: the focus_distance values, the look_at target's
+// depth at every instant, or the depth at the image centre found by one ray per frame.
+enum class FocusMode { distance, look_at, auto_depth };
+
+struct FocusModeInfo {
+  FocusMode value;
+  std::string_view name;
+  std::string_view help;
+};
+
+inline constexpr std::array<FocusModeInfo, 3> kFocusModes{{
+    {FocusMode::distance, "distance", "focus_distance, per key or for the whole path (the default)"},
+    {FocusMode::look_at, "look_at", "the depth of the look_at target, interpolated between the keys' targets"},
+    {FocusMode::auto_depth, "auto", "the depth of the surface at the image centre, one ray per frame"},
+}};
+
+std::string_view to_string(FocusMode mode);
+std::optional<FocusMode> parse_focus_mode(std::string_view name);
+
 // One keyframe as written, with how its orientation was given (for lint and previews).
 struct PathKeyframe {
   CameraKey key;                      // resolved: rotation from look_at when given
@@ -35,6 +62,10 @@ struct PathKeyframe {
   double roll_degrees = 0.0;
   bool vfov_given = false;
   std::string name;
+  // The lens at this key, each on its own spline through the keys that give it.
+  std::optional<double> focus_distance;   // metres along the view axis
+  std::optional<double> aperture_radius;  // metres
+  std::optional<double> f_stop;           // aperture from the key's focal length (kSensorHeightMetres)
 };
 
 // How look-at keys turn the camera between keys: along the quaternion spline
@@ -51,8 +82,11 @@ struct CameraPath {
   double default_vfov = 45.0;
   TrackOptions track;
   TimingOptions timing;
+  // The lens where no key gives its own values (sequence/lens_track.hpp).
   double aperture_radius = 0.0;  // thin-lens radius in metres; 0 = pinhole
-  double focus_distance = 0.0;   // metres; required when aperture_radius > 0
+  double focus_distance = 0.0;   // metres; required when the aperture is open and focus is distance
+  double f_stop = 0.0;           // instead of aperture_radius; 0 = not given
+  FocusMode focus = FocusMode::distance;
   LookAtTrack look_at_track = LookAtTrack::automatic;  // used when every key has look_at
   std::vector<PathKeyframe> keyframes;
   std::vector<std::string> warnings;  // e.g. normalised quaternions

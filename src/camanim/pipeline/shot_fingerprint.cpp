@@ -60,6 +60,7 @@ std::string shot_settings_text(const ShotPlan& plan, std::string_view extra) {
       .add("scene_index", std::to_string(spec.scene_index));
   if (spec.batches > 1) text.add("batches", std::to_string(spec.batches));
   if (spec.denoise && spec.batches <= 1) text.append(denoise::describe_denoise_settings({}));
+  text.append(describe_shutter(spec.shutter));  // empty without a shutter
   return text.append(extra).add("version", CAMANIM_VERSION).add("pixels", kPixelRevision).str();
 }
 
@@ -70,6 +71,11 @@ std::string frame_fingerprint(const ShotPlan& plan, std::string_view content_has
   hasher.add(shot_settings_text(plan, extra));
   hasher.add(std::to_string(frame));  // the random streams
   add_camera(hasher, plan.camera(frame));
+  // Focus "auto" depends on the scene (hashed above) through the image centre's depth.
+  if (plan.path().focus == FocusMode::auto_depth) hasher.add("focus=auto");
+  // Under a shutter the whole window's cameras: a key edit can move them and not the frame's own pose.
+  if (const std::optional<CameraMotion> motion = plan.motion(frame))
+    for (const FrameCamera& camera : motion->nodes()) add_camera(hasher, camera);
   return hasher.hex();
 }
 

@@ -24,8 +24,8 @@ void check_frame_size(const ShotSpec& spec, const CameraPath& path, int width, i
 
 FrameCamera shot_camera(const CameraPath& path, const PathSample& sample, int width, int height) {
   FrameCamera camera = make_frame_camera(sample.pose, width, height);
-  camera.aperture_radius = path.aperture_radius;
-  camera.focus_distance = path.focus_distance;
+  camera.aperture_radius = sample.lens.aperture_radius;
+  camera.focus_distance = sample.lens.focus_distance;
   if (!is_renderable(camera))
     throw InputError(located_message(path.source, "frame " + std::to_string(sample.frame),
                                      "the camera is too far out or degenerate to render (position " +
@@ -63,6 +63,19 @@ ShotPlan::ShotPlan(ShotSpec spec) : spec_(std::move(spec)) {
 
 FrameCamera ShotPlan::camera(int frame, int width, int height) const {
   return shot_camera(*path_, shot_->sample(frame), width, height);
+}
+
+std::optional<CameraMotion> ShotPlan::motion(int frame, std::optional<double> focus) const {
+  const ShutterSettings& shutter = spec_.shutter;
+  if (!shutter.active()) return std::nullopt;
+  const double frame_time = shot_->frame_time(frame);
+  const double interval = 1.0 / shot_->fps();
+  return CameraMotion(shutter, [this, frame, frame_time, interval, &shutter, focus](double w) {
+    PathSample sample = shot_->sample_in_exposure(frame_time + (shutter.window_start() + w * shutter.window()) * interval);
+    sample.frame = frame;
+    if (focus) sample.lens.focus_distance = *focus;
+    return shot_camera(*path_, sample, width_, height_);
+  });
 }
 
 }  // namespace camanim

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "camanim/camera/camera_motion.hpp"
 #include "camanim/camera/frame_camera.hpp"
 #include "camanim/path/path_file.hpp"
 #include "camanim/pipeline/shot_spec.hpp"
@@ -33,6 +35,11 @@ class ShotPlan {
   // path's thin lens, at the shot's size or at another one (thumbnails).
   FrameCamera camera(int frame) const { return camera(frame, width_, height_); }
   FrameCamera camera(int frame, int width, int height) const;
+  // The camera of `frame` over its shutter window, from the path's splines at
+  // every instant (camera/camera_motion.hpp); nullopt without a shutter. The
+  // motion refers to this plan, which must outlive it.
+  // `focus` replaces the lens's focus distance at every instant (focus "auto").
+  std::optional<CameraMotion> motion(int frame, std::optional<double> focus = std::nullopt) const;
 
  private:
   ShotSpec spec_;

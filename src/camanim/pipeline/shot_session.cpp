@@ -47,14 +47,18 @@ void ShotSession::render(int frame, std::uint64_t seed, RenderedFrame& result) c
   result.batches.clear();
   result.sample = plan_.shot().sample(frame);
   result.camera = shot_camera(plan_.path(), result.sample, plan_.width(), plan_.height());
+  const std::optional<double> focus = auto_focus(result.camera);
+  if (focus) result.camera.focus_distance = *focus;
   result.seed = seed;
   RenderSettings settings = settings_;
   settings.seed = seed;
+  const std::optional<CameraMotion> motion = plan_.motion(frame, focus);
+  const CameraMotion* moving = motion ? &*motion : nullptr;
   const int batches = plan_.spec().batches;
   if (batches <= 1 && plan_.spec().denoise) {
     RenderSettings with_features = settings;
     with_features.aov_depth = with_features.aov_normal = with_features.aov_albedo = with_features.aov_variance = true;
-    FrameBuffer image = render_frame(render_scene(), result.camera, with_features, frame, &result.stats);
+    FrameBuffer image = render_frame(render_scene(), result.camera, with_features, frame, &result.stats, moving);
     result.image = denoise::denoise_buffer(image, result.camera, settings.transparent_background, {});
     if (!settings.aov_depth) result.image.depth.clear();
     if (!settings.aov_normal) result.image.normal.clear();
@@ -63,14 +67,14 @@ void ShotSession::render(int frame, std::uint64_t seed, RenderedFrame& result) c
     return;
   }
   if (batches <= 1) {
-    render_frame(render_scene(), result.camera, settings, frame, result.image, &result.stats);
+    render_frame(render_scene(), result.camera, settings, frame, result.image, &result.stats, moving);
     return;
   }
   settings.spp = settings.samples_per_pixel() / batches;
   for (int k = 0; k < batches; ++k) {
     settings.seed = batch_seed(seed, k);
     FrameStats stats;
-    result.batches.push_back(render_frame(render_scene(), result.camera, settings, frame, &stats));
+    result.batches.push_back(render_frame(render_scene(), result.camera, settings, frame, &stats, moving));
     result.stats.seconds += stats.seconds;
     result.stats.rays += stats.rays;
     result.stats.nonfinite_samples += stats.nonfinite_samples;
@@ -82,8 +86,19 @@ FrameBuffer ShotSession::render_view(const FrameCamera& camera, int frame) const
   return render_frame(render_scene(), camera, settings_, frame);
 }
 
+std::optional<double> ShotSession::auto_focus(const FrameCamera& camera) const {
+  if (plan_.path().focus != FocusMode::auto_depth) return std::nullopt;
+  const std::optional<double> depth = centre_depth(render_scene(), camera);
+  if (!depth || !(*depth >= kMinFocusDistance)) return std::nullopt;
+  return depth;
+}
+
 glm::vec4 ShotSession::render_pixel(int frame, int x, int y) const {
-  return camanim::render_pixel(render_scene(), plan_.camera(frame), settings_, frame, x, y);
+  FrameCamera frame_camera = plan_.camera(frame);
+  const std::optional<double> focus = auto_focus(frame_camera);
+  if (focus) frame_camera.focus_distance = *focus;
+  const std::optional<CameraMotion> motion = plan_.motion(frame, focus);
+  return camanim::render_pixel(render_scene(), frame_camera, settings_, frame, x, y, motion ? &*motion : nullptr);
 }
 
 std::string ShotSession::settings_text(std::string_view extra) const { return shot_settings_text(plan_, extra); }

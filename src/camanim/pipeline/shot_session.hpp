@@ -66,6 +66,10 @@ class ShotSession {
   FrameMetadata metadata(const RenderedFrame& frame, std::string_view extra = {}) const;
 
  private:
+  // The focus "auto" finds for a frame's camera, by one ray through the image
+  // centre; nullopt for other focus modes and on a miss (the keyed focus stays).
+  std::optional<double> auto_focus(const FrameCamera& camera) const;
+
   ShotPlan plan_;
   ThreadLimit thread_limit_;
   LoadedScene scene_;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "camanim/camera/shutter.hpp"
 #include "camanim/image/frame_output.hpp"
 #include "camanim/render/render_settings.hpp"
 
@@ -25,6 +26,8 @@ struct ShotSpec {
   std::optional<int> width, height;  // override the path's resolution
   // settings.transparent_background is derived from output.write_alpha.
   RenderSettings settings;
+  // Motion blur and rolling shutter (--shutter, --rolling-shutter); inactive by default.
+  ShutterSettings shutter;
   OutputSettings output{.write_alpha = false};
   // Each frame is the mean of this many independent renders of spp / batches
   // samples (seeds from batch_seed()); regression tests compare their statistics.

@@ -31,29 +31,47 @@ CameraRay lens_camera_ray(const FrameCamera& camera, glm::dvec2 pixel, const Sam
   return {glm::vec3(origin), glm::vec3(direction)};
 }
 
-PixelKernel::PixelKernel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame)
+PixelKernel::PixelKernel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame,
+                         const CameraMotion* motion)
     : scene_(&scene),
       camera_(&camera),
       settings_(&settings),
       frame_(frame),
       pinhole_(camera),
       simple_pinhole_(camera.projection == Projection::perspective && camera.aperture_radius <= 0.0),
-      spread_(camera, footprint_scale(settings.samples_per_pixel())) {}
+      spread_(camera, footprint_scale(settings.samples_per_pixel())),
+      motion_(motion) {}
+
+CameraRay PixelKernel::sample_ray(glm::dvec2 pixel, const SampleStream& rng, RayFootprint& footprint) const {
+  if (!motion_) {
+    const CameraRay ray = lens_camera_ray(*camera_, pixel, rng);
+    footprint = this->footprint(ray.direction);
+    return ray;
+  }
+  // Rows of a rolling shutter open one after another: the sample's height on the film picks its row.
+  const double w = motion_->window_fraction(rng.time(), pixel.y / camera_->height);
+  const FrameCamera camera = motion_->camera_at(w);
+  const CameraRay ray = lens_camera_ray(camera, pixel, rng);
+  footprint = CameraSpread(camera, footprint_scale(settings_->samples_per_pixel())).footprint(ray.direction);
+  return ray;
+}
 
 void PixelKernel::add_samples(int x, int y, int first, int end, SampleSums& sums) const {
   const PixelSampler pixel(settings_->seed, frame_, x, y);
   for (int s = first; s < end; ++s) {
     SampleStream rng(pixel, s);
     const glm::vec2 offset = filter_.sample(rng.pixel_filter());
+    RayFootprint ray_footprint;
     const CameraRay ray =
-        simple_pinhole_
+        simple_pinhole_ && !motion_
             ? CameraRay{pinhole_.origin, pinhole_.direction(static_cast<float>(x) + 0.5f + offset.x,
                                                             static_cast<float>(y) + 0.5f + offset.y)}
-            : lens_camera_ray(*camera_, {x + 0.5 + static_cast<double>(offset.x), y + 0.5 + static_cast<double>(offset.y)}, rng);
+            : sample_ray({x + 0.5 + static_cast<double>(offset.x), y + 0.5 + static_cast<double>(offset.y)}, rng, ray_footprint);
+    if (!motion_) ray_footprint = footprint(ray.direction);
     RadianceResult result;
     switch (settings_->integrator) {
-      case Integrator::path: result = radiance_path(*scene_, *settings_, ray, footprint(ray.direction), rng, sums.rays); break;
-      case Integrator::ao: result = radiance_ao(*scene_, *settings_, ray, footprint(ray.direction), rng, sums.rays); break;
+      case Integrator::path: result = radiance_path(*scene_, *settings_, ray, ray_footprint, rng, sums.rays); break;
+      case Integrator::ao: result = radiance_ao(*scene_, *settings_, ray, ray_footprint, rng, sums.rays); break;
       case Integrator::preview:   // 4 x 4 blocks: preview_blocks.hpp
       case Integrator::eyelight: break;  // packets: see the eyelight blocks in renderer.cpp
     }

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "camanim/camera/camera_motion.hpp"
 #include "camanim/camera/frame_camera.hpp"
 #include "camanim/render/integrators.hpp"
 #include "camanim/render/ray_footprint.hpp"
@@ -50,7 +51,12 @@ struct SampleSums {
 // Everything a pixel's samples share in one frame.
 class PixelKernel {
  public:
-  PixelKernel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame);
+  // `motion`, when given, moves the camera over the shutter window: each camera
+  // sample takes its own time (SampleStream::time) and its camera there;
+  // `camera` stays the frame's own (AOV depth and normals, the preview's
+  // tolerances). Without it every sample uses `camera`, as always.
+  PixelKernel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame,
+              const CameraMotion* motion = nullptr);
 
   // Adds samples [first, end) of pixel (x, y) to `sums` for the integrators that
   // trace one camera ray at a time (path, ao). Sample s is the same
@@ -60,6 +66,11 @@ class PixelKernel {
 
   const RenderScene& scene() const { return *scene_; }
   const FrameCamera& camera() const { return *camera_; }
+  const CameraMotion* motion() const { return motion_; }
+  // The ray of camera sample `rng` through continuous pixel coordinates, at the
+  // sample's time in the shutter when there is motion, with its footprint (in
+  // double precision: still pinhole cameras keep the callers' float fast path).
+  CameraRay sample_ray(glm::dvec2 pixel, const SampleStream& rng, RayFootprint& footprint) const;
   const RenderSettings& settings() const { return *settings_; }
   int frame() const { return frame_; }
   const FastPinhole& pinhole() const { return pinhole_; }
@@ -76,6 +87,7 @@ class PixelKernel {
   FilterSampler filter_;
   bool simple_pinhole_;
   CameraSpread spread_;
+  const CameraMotion* motion_;
 };
 
 // The camera ray through continuous pixel coordinates, through the thin lens

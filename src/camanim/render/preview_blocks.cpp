@@ -155,6 +155,13 @@ float tolerance_at(const PixelKernel& kernel, float distance, float footprints) 
   return footprints * footprint + 1e-5f;
 }
 
+// A camera sample's ray through the thin lens or at its time in the shutter.
+CameraRay sampled_ray(const PixelKernel& kernel, glm::dvec2 pixel, const SampleStream& rng) {
+  if (!kernel.motion()) return lens_camera_ray(kernel.camera(), pixel, rng);
+  RayFootprint unused;
+  return kernel.sample_ray(pixel, rng, unused);
+}
+
 // Renders the block whose top-left pixel is (x0, y0) into `image` (pixels outside the frame are skipped).
 void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image, PreviewCounts& counts) {
   const RenderScene& scene = kernel.scene();
@@ -163,7 +170,10 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
   const Environment& environment = scene.environment();
   const LightSet& lights = scene.lights();
   const int spp = settings.samples_per_pixel();
-  const bool pinhole = camera.projection == Projection::perspective && camera.aperture_radius <= 0.0;
+  // A moving camera (motion blur) takes each sample's camera at its time; its
+  // surfaces are resolved with the frame camera's footprints, which differ from
+  // the sample's by the small turn within one shutter window.
+  const bool pinhole = camera.projection == Projection::perspective && camera.aperture_radius <= 0.0 && !kernel.motion();
   thread_local Scratch scratch;
   std::vector<CameraSample>& samples = scratch.samples;
   samples.resize(static_cast<std::size_t>(kPacketSize * spp));  // only `found` needs resetting: the rest is written before use
@@ -196,7 +206,7 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
       const CameraRay ray = pinhole ? CameraRay{kernel.pinhole().origin,
                                                 kernel.pinhole().direction(static_cast<float>(x) + 0.5f + offset.x,
                                                                            static_cast<float>(y) + 0.5f + offset.y)}
-                                    : lens_camera_ray(camera, {x + 0.5 + static_cast<double>(offset.x), y + 0.5 + static_cast<double>(offset.y)}, rng);
+                                    : sampled_ray(kernel, {x + 0.5 + static_cast<double>(offset.x), y + 0.5 + static_cast<double>(offset.y)}, rng);
       packet.valid[k] = -1;
       packet.org_x[k] = ray.origin.x;
       packet.org_y[k] = ray.origin.y;

@@ -51,7 +51,7 @@ void shade_eyelight_block(const render::PixelKernel& kernel, int x0, int y0, int
   const render::FastPinhole& pinhole = kernel.pinhole();
   const int frame = kernel.frame();
   const int spp = settings.samples_per_pixel();
-  const bool simple = spp == 1 && camera.projection == Projection::perspective && camera.aperture_radius <= 0.0;
+  const bool simple = spp == 1 && camera.projection == Projection::perspective && camera.aperture_radius <= 0.0 && !kernel.motion();
   std::array<glm::vec4, render::kPacketSize> sums{};
   render::RayPacket packet;
   render::HitPacket hits;
@@ -76,7 +76,9 @@ void shade_eyelight_block(const render::PixelKernel& kernel, int x0, int y0, int
       } else {
         SampleStream rng(pixels[k], s);
         const glm::vec2 offset = spp > 1 ? kernel.filter().sample(rng.pixel_filter()) : glm::vec2(0.0f);
-        ray = render::lens_camera_ray(camera, {x + 0.5 + offset.x, y + 0.5 + offset.y}, rng);
+        render::RayFootprint unused;
+        ray = kernel.motion() ? kernel.sample_ray({x + 0.5 + offset.x, y + 0.5 + offset.y}, rng, unused)
+                              : render::lens_camera_ray(camera, {x + 0.5 + offset.x, y + 0.5 + offset.y}, rng);
       }
       packet.org_x[k] = ray.origin.x; packet.org_y[k] = ray.origin.y; packet.org_z[k] = ray.origin.z;
       packet.dir_x[k] = ray.direction.x; packet.dir_y[k] = ray.direction.y; packet.dir_z[k] = ray.direction.z;
@@ -98,7 +100,8 @@ void shade_eyelight_block(const render::PixelKernel& kernel, int x0, int y0, int
   for (int lane = 0; lane < render::kPacketSize; ++lane) out[lane] = sums[static_cast<std::size_t>(lane)] * inverse_spp;
 }
 
-// Depth and normal through the pixel centre (so a pixel reprojects exactly);
+// Depth and normal through the pixel centre of the frame's own camera (so a
+// pixel reprojects exactly through the pose in its header, also under motion blur);
 // albedo averaged over the pixel's first min(spp, 16) camera samples, the same
 // filtered positions as its colour, so that colour / albedo is consistent at
 // texture and silhouette edges (misses count 0). One sample: the centre ray.
@@ -128,12 +131,12 @@ void write_aovs(const render::PixelKernel& kernel, int x, int y, FrameBuffer& bu
       for (int s = 0; s < samples; ++s) {
         const SampleStream rng(pixel, s);
         const glm::vec2 offset = kernel.filter().sample(rng.pixel_filter());
-        const CameraRay sample = render::lens_camera_ray(camera, {x + 0.5 + offset.x, y + 0.5 + offset.y}, rng);
+        render::RayFootprint footprint;
+        const CameraRay sample = kernel.sample_ray({x + 0.5 + offset.x, y + 0.5 + offset.y}, rng, footprint);
         render::TraceHit sample_hit;
         ++rays;
         if (scene.tracer().intersect(sample.origin, sample.direction, 0.0f, kInfinity, sample_hit))
-          a += render::resolve_surface(scene.geometry(), sample_hit, sample.direction, kernel.footprint(sample.direction))
-                   .base_color;
+          a += render::resolve_surface(scene.geometry(), sample_hit, sample.direction, footprint).base_color;
       }
       a /= static_cast<float>(samples);
     }
@@ -175,14 +178,14 @@ void store(FrameBuffer& buffer, int x, int y, const glm::vec4& rgba) {
 }  // namespace
 
 FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
-                         int frame, FrameStats* stats) {
+                         int frame, FrameStats* stats, const CameraMotion* motion) {
   FrameBuffer buffer;
-  render_frame(scene, camera, settings, frame, buffer, stats);
+  render_frame(scene, camera, settings, frame, buffer, stats, motion);
   return buffer;
 }
 
 void render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame,
-                  FrameBuffer& buffer, FrameStats* stats) {
+                  FrameBuffer& buffer, FrameStats* stats, const CameraMotion* motion) {
   // Callers validate cameras with their file names; this keeps Embree's ray assertions unreachable.
   if (!is_renderable(camera))
     throw InputError("frame " + std::to_string(frame) + ": the camera is too far out or degenerate to render");
@@ -204,7 +207,7 @@ void render_frame(const RenderScene& scene, const FrameCamera& camera, const Ren
   size_for(buffer.variance, variance, 1);
   size_for(buffer.samples, settings.adaptive_sampling(), 1);
 
-  const render::PixelKernel kernel(scene, camera, settings, frame);
+  const render::PixelKernel kernel(scene, camera, settings, frame, motion);
   const int tiles_x = (camera.width + kTileSize - 1) / kTileSize;
   const int tiles_y = (camera.height + kTileSize - 1) / kTileSize;
   std::atomic<std::uint64_t> total_rays{0};
@@ -270,15 +273,22 @@ void render_frame(const RenderScene& scene, const FrameCamera& camera, const Ren
   }
 }
 
+std::optional<double> centre_depth(const RenderScene& scene, const FrameCamera& camera) {
+  const Ray ray = generate_ray(camera, {0.5 * camera.width, 0.5 * camera.height});
+  render::TraceHit hit;
+  if (!scene.tracer().intersect(glm::vec3(ray.origin), glm::vec3(ray.direction), 0.0f, kInfinity, hit)) return std::nullopt;
+  return static_cast<double>(hit.t) * glm::dot(ray.direction, camera.forward);
+}
+
 glm::vec4 render_pixel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
-                       int frame, int x, int y) {
+                       int frame, int x, int y, const CameraMotion* motion) {
   if (settings.adaptive_sampling()) {
     // A pixel's sample count depends on its neighbours' noise: render the frame.
-    const FrameBuffer whole = render_frame(scene, camera, settings, frame);
+    const FrameBuffer whole = render_frame(scene, camera, settings, frame, nullptr, motion);
     const std::size_t index = (static_cast<std::size_t>(y) * static_cast<std::size_t>(camera.width) + static_cast<std::size_t>(x)) * 4;
     return {whole.rgba[index], whole.rgba[index + 1], whole.rgba[index + 2], whole.rgba[index + 3]};
   }
-  const render::PixelKernel kernel(scene, camera, settings, frame);
+  const render::PixelKernel kernel(scene, camera, settings, frame, motion);
   if (settings.integrator == Integrator::preview) return render::render_preview_pixel(kernel, x, y);
   if (settings.integrator == Integrator::eyelight) {
     std::array<glm::vec4, render::kPacketSize> block;

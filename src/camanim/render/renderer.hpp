@@ -5,7 +5,9 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 
+#include "camanim/camera/camera_motion.hpp"
 #include "camanim/camera/frame_camera.hpp"
 #include "camanim/image/frame_output.hpp"
 #include "camanim/render/environment.hpp"
@@ -47,17 +49,25 @@ struct FrameStats {
 };
 
 // Renders one frame at the camera's resolution; `frame` feeds the random streams.
+// `motion`, when given, is the camera over the frame's shutter window (motion
+// blur): each camera sample takes its own time in it; `camera` is the frame's
+// own camera at the frame's time (AOV depth and normals are taken through it).
 FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
-                         int frame, FrameStats* stats = nullptr);
+                         int frame, FrameStats* stats = nullptr, const CameraMotion* motion = nullptr);
 // The same into `buffer`, reusing its memory: a sequence that renders into the
 // same buffers allocates nothing and faults no pages in per frame. Every pixel of
 // rgba and of each AOV the settings ask for is overwritten, the others are cleared.
 void render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame,
-                  FrameBuffer& buffer, FrameStats* stats = nullptr);
+                  FrameBuffer& buffer, FrameStats* stats = nullptr, const CameraMotion* motion = nullptr);
+
+// The depth along the view axis of the first surface on the ray through the
+// image centre, from the pinhole (focus "auto": one ray per frame, so the same
+// whatever the threads); nullopt when the ray escapes.
+std::optional<double> centre_depth(const RenderScene& scene, const FrameCamera& camera);
 
 // Re-renders a single pixel exactly as render_frame() computes it (for debugging).
 glm::vec4 render_pixel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
-                       int frame, int x, int y);
+                       int frame, int x, int y, const CameraMotion* motion = nullptr);
 
 // Limits the worker threads of everything camanim runs in parallel while alive (0 = all cores).
 class ThreadLimit {

@@ -106,11 +106,15 @@ struct PixelSampler {
 class SampleStream {
  public:
   static constexpr int kSobolBounces = 32;
+  static constexpr std::uint32_t kTimeDimension = 0x10000u;
 
   SampleStream(const PixelSampler& pixel, int sample) : pixel_(&pixel), sample_(static_cast<std::uint32_t>(sample)) {}
 
   glm::vec2 pixel_filter() const { return owen_sobol_2d(sample_, dimension_seed(0)); }
   glm::vec2 lens() const { return owen_sobol_2d(sample_, dimension_seed(1)); }
+  // The time within the shutter (motion blur): its own dimension, far past the
+  // bounces' (2 .. 2 + kSobolBounces * Slot::count), so no other number moves.
+  float time() const { return first_of_owen_sobol(sample_, dimension_seed(kTimeDimension)); }
 
   // Moves on to the slots of the next bounce (the first bounce needs no call).
   void next_bounce() { ++bounce_; }

@@ -5,6 +5,7 @@
 
 #include "camanim/base/text.hpp"
 #include "camanim/camera/look_at.hpp"
+#include "camanim/sequence/lint_lens.hpp"
 
 namespace camanim {
 
@@ -184,6 +185,7 @@ std::vector<LintFinding> lint_path(const CameraPath& path, const LintLimits& lim
   check_spikes(path, samples, limits, findings);
   check_overshoot(path, samples, limits, findings);
   check_vfov(path, shot.track(), findings);
+  check_lens(path, shot, findings);
   return findings;
 }
 

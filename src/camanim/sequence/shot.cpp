@@ -18,7 +18,8 @@ int count_frames(double duration, double fps, bool open_end) {
 Shot::Shot(const CameraPath& path, std::optional<double> fps_override)
     : fps_(fps_override.value_or(path.fps)),
       track_(std::make_unique<CameraTrack>(track_keys(path), path.track)),
-      clock_(std::make_unique<ShotClock>(*track_, path.timing)) {
+      clock_(std::make_unique<ShotClock>(*track_, path.timing)),
+      lens_(path) {
   if (!(fps_ > 0.0)) throw std::invalid_argument("fps must be positive");
   // Checked before counting: a shot of 2.4e10 frames must be an error, not an int overflow.
   if (!(fps_ <= kMaxFps) || !(clock_->duration() * fps_ <= static_cast<double>(kMaxShotFrames)))
@@ -38,8 +39,17 @@ PathSample Shot::sample_at_time(double time) const {
   const double track_time = clock_->track_time(shot_time);
   sample.pose = track_->pose_at(track_time);
   if (aim_) sample.pose.rotation = aim_->rotation_at(track_time, sample.pose.position, sample.pose.rotation);
+  sample.lens = lens_.at(track_time, sample.pose);
   sample.speed = clock_->speed(shot_time);
   return sample;
+}
+
+PathSample Shot::sample_in_exposure(double time) const {
+  if (track_->closed()) {
+    const double begin = track_->begin_time(), period = track_->end_time() - begin;
+    if (time < begin || time >= begin + period) time = begin + period * (((time - begin) / period) - std::floor((time - begin) / period));
+  }
+  return sample_at_time(time);
 }
 
 PathSample Shot::sample(int frame) const {

@@ -13,6 +13,7 @@
 #include "camanim/anim/timing.hpp"
 #include "camanim/path/path_file.hpp"
 #include "camanim/sequence/aim_track.hpp"
+#include "camanim/sequence/lens_track.hpp"
 
 namespace camanim {
 
@@ -20,6 +21,7 @@ struct PathSample {
   int frame = 0;
   double time = 0.0;  // seconds, in the keyframes' time
   CameraPose pose;
+  LensState lens;      // the thin lens at this time
   double speed = 0.0;  // units per second along the path
 };
 
@@ -36,6 +38,10 @@ class Shot {
   PathSample sample(int frame) const;
   // Sample at any time within the shot (used for dense path drawing).
   PathSample sample_at_time(double time) const;
+  // Sample at a time within a frame's exposure, which may reach past the
+  // shot's ends: a loop wraps round (its last frame blurs into its first), any
+  // other path holds its end pose, as a camera at rest before and after the shot.
+  PathSample sample_in_exposure(double time) const;
 
   const CameraTrack& track() const { return *track_; }
   const ShotClock& clock() const { return *clock_; }
@@ -45,6 +51,7 @@ class Shot {
   std::unique_ptr<CameraTrack> track_;  // the clock keeps pointers into the track
   std::unique_ptr<ShotClock> clock_;
   std::optional<AimTrack> aim_;  // exact look-at tracking, when the path uses it
+  LensTrack lens_;
   int frame_count_ = 0;
 };
 
