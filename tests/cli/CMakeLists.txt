@@ -77,6 +77,14 @@ if(CAMANIM_RENDERING)
            --overwrite)
   cli_test(render_pixel 0 STDOUT "frame 3 pixel 10,5: rgba" ARGS render scenes/colonnade.glb paths/flythrough.json
            -o "${render_out}/unused_####.png" --frames 3 --resolution 32x18 --integrator eyelight --pixel 10,5)
+  cli_test(render_help_shutter 0 STDOUT "--rolling-shutter" ARGS render --help)
+  cli_test(render_shutter 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb paths/flythrough.json
+           -o "${render_out}/shutter_####.png" --frames 5 --resolution 32x18 --integrator eyelight --shutter 0.5
+           --shutter-position start --shutter-curve triangle --rolling-shutter 0.25 --overwrite)
+  cli_test(render_bad_shutter_curve 2 ONE_LINE STDERR "--shutter-curve: '-1' is not a weight >= 0" ARGS render
+           scenes/colonnade.glb paths/orbit.json -o "${render_out}/curve_####.png" --shutter-curve 1,-1)
+  cli_test(render_pixel_shutter 0 STDOUT "frame 3 pixel 10,5: rgba" ARGS render scenes/colonnade.glb paths/flythrough.json
+           -o "${render_out}/unused_####.png" --frames 3 --resolution 32x18 --integrator eyelight --pixel 10,5 --shutter 1)
   cli_test(render_missing_scene 2 ONE_LINE STDERR "no_scene.glb" ARGS render tests/cli/data/no_scene.glb paths/orbit.json
            -o "${render_out}/x_####.png")
   cli_test(render_not_gltf 2 ONE_LINE STDERR "typo.json" ARGS render tests/cli/data/typo.json paths/orbit.json
