@@ -1,1 +1,1 @@
-target_sources(camanim_tests PRIVATE test_camera.cpp)
+target_sources(camanim_tests PRIVATE test_camera.cpp test_shutter.cpp)
