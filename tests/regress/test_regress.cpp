@@ -219,3 +219,23 @@ TEST_CASE("regress: manifests are validated with located messages", "[render][re
   CHECK(m.cases[0].reference == (dir.path / "a").lexically_normal());
   CHECK_THROWS_WITH(run(dir.path / "defaults.json", false), Catch::Contains("no such file"));
 }
+
+TEST_CASE("regress: a case's shutter fields reach its shot, with render's defaults", "[unit][regress][motion]") {
+  const Manifest manifest = parse_manifest_text(R"({"cases": [
+    {"name": "still", "path": "p.json", "poses": {"golden": "g"}},
+    {"name": "blur", "path": "p.json", "poses": {"golden": "g"}, "shutter": 0.5, "shutter_position": "end",
+     "shutter_curve": "0,1,1,0", "rolling_shutter": 0.25}]})",
+                                                "m.json");
+  const ShotSpec defaults;
+  CHECK(manifest.cases[0].shot.shutter.open == defaults.shutter.open);
+  CHECK_FALSE(manifest.cases[0].shot.shutter.active());
+  const ShutterSettings& blur = manifest.cases[1].shot.shutter;
+  CHECK(blur.open == 0.5);
+  CHECK(blur.position == ShutterPosition::end);
+  CHECK(blur.curve.name() == "0,1,1,0");
+  CHECK(blur.rolling == 0.25);
+  CHECK_THROWS_WITH(parse_manifest_text(R"({"cases": [{"name": "a", "path": "p.json", "poses": {"golden": "g"},
+                                                       "shutter_curve": "0,0"}]})",
+                                        "m.json"),
+                    Catch::Contains("m.json: cases[0].shutter_curve: the weights must not all be zero"));
+}

@@ -16,11 +16,12 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::array<std::string_view, 3> kTopFields{"description", "defaults", "cases"};
-constexpr std::array<std::string_view, 27> kCaseFields{
+constexpr std::array<std::string_view, 31> kCaseFields{
     "name",        "description", "scene",     "path",         "frames",      "resolution", "integrator", "spp",
     "seed",        "max_bounces", "threads",   "scene_index",  "environment", "environment_intensity",
     "default_sun", "clamp",       "ao_distance", "tone_map",   "exposure",    "thresholds", "diff_scale",
-    "reference",   "statistical", "poses", "adaptive", "noise_threshold", "min_spp"};
+    "reference",   "statistical", "poses", "adaptive", "noise_threshold", "min_spp",
+    "shutter",     "shutter_position", "shutter_curve", "rolling_shutter"};
 constexpr std::array<std::string_view, 6> kThresholdFields{"fail", "fail_percent", "hard_fail", "warn", "warn_percent", "min_ssim"};
 constexpr std::array<std::string_view, 5> kStatisticalFields{"block", "batches", "alpha", "sigma_floor", "reference_seed"};
 constexpr std::array<std::string_view, 4> kPoseFields{"golden", "fps", "position_tolerance", "orientation_tolerance"};
@@ -105,6 +106,15 @@ void read_shot(const JsonObject& r, const fs::path& base, ShotSpec& shot) {
   shot.adaptive_source = r.file() + ": " + r.item("adaptive");
   settings.adaptive.noise_threshold = r.number_or("noise_threshold", defaults.settings.adaptive.noise_threshold, 1e-6, 1.0);
   settings.adaptive.min_spp = r.integer_or("min_spp", defaults.settings.adaptive.min_spp, 0, 1 << 20);
+  shot.shutter.open = r.number_or("shutter", defaults.shutter.open, 0.0, 1.0);
+  shot.shutter.position = read_choice(r, "shutter_position", kShutterPositions, parse_shutter_position, defaults.shutter.position);
+  if (r.has("shutter_curve")) {
+    std::string problem;
+    const std::optional<ShutterCurve> curve = parse_shutter_curve(r.string("shutter_curve"), problem);
+    if (!curve) r.fail("shutter_curve", problem);
+    shot.shutter.curve = *curve;
+  }
+  shot.shutter.rolling = r.number_or("rolling_shutter", defaults.shutter.rolling, 0.0, 1.0);
   shot.threads = r.integer_or("threads", defaults.threads, 0, 4096);
   shot.scene_index = r.integer_or("scene_index", defaults.scene_index, -1, 1 << 20);
   LightingSettings& lighting = settings.lighting;
