@@ -1,5 +1,7 @@
 #include "app/cli_common.hpp"
 
+#include <unistd.h>
+
 #include <charconv>
 #include <string_view>
 
@@ -19,6 +21,27 @@ bool parse_positive(std::string_view text, int& value) {
   return ec == std::errc() && ptr == text.data() + text.size() && value >= 1;
 }
 
+struct Verbosity {
+  bool quiet = false;
+  bool verbose = false;
+};
+
+Verbosity& verbosity() {
+  static Verbosity chosen;
+  return chosen;
+}
+
+void add_verbosity_to_leaves(CLI::App& command) {
+  const std::vector<CLI::App*> subcommands = command.get_subcommands([](CLI::App*) { return true; });
+  if (subcommands.empty() && command.get_parent() != nullptr) {
+    CLI::Option* quiet = command.add_flag("-q,--quiet", verbosity().quiet, "Print errors only: no progress, notes or warnings");
+    command.add_flag("-v,--verbose", verbosity().verbose, "Also print the settings, load times and each frame's time")
+        ->excludes(quiet);
+    return;
+  }
+  for (CLI::App* subcommand : subcommands) add_verbosity_to_leaves(*subcommand);
+}
+
 // The command the user named: the deepest subcommand that was parsed.
 const CLI::App* parsed_command(const CLI::App& app) {
   const CLI::App* command = &app;
@@ -35,6 +58,17 @@ std::string command_path(const CLI::App* command) {
 }
 
 }  // namespace
+
+void add_verbosity_options(CLI::App& app) { add_verbosity_to_leaves(app); }
+
+std::ostream& command_log() {
+  static std::ostream discard(nullptr);  // no buffer: every write is dropped
+  return verbosity().quiet ? discard : std::cerr;
+}
+
+bool verbose() { return verbosity().verbose; }
+
+bool log_is_terminal() { return !verbosity().quiet && isatty(STDERR_FILENO) != 0; }
 
 std::pair<int, int> parse_resolution(const std::string& text, const std::string& option) {
   const std::size_t separator = text.find_first_of("xX,");

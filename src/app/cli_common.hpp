@@ -1,5 +1,5 @@
-// Helpers shared by the subcommands: warnings to stderr in one format, name
-// tables as option choices.
+// Helpers shared by the subcommands: -q/-v and the log they choose, warnings
+// in one format, name tables as option choices.
 #pragma once
 
 #include <iostream>
@@ -11,8 +11,21 @@
 
 namespace camanim::app {
 
+// Adds -q/--quiet and -v/--verbose to every command of `app` (each leaf
+// subcommand); call once after registering the commands. The choice is the
+// process's, like std::cerr itself: read it with command_log() and verbose().
+void add_verbosity_options(CLI::App& app);
+
+// Where commands write progress, notes and warnings: std::cerr, or with
+// --quiet a stream that drops everything (errors still reach std::cerr, from main).
+std::ostream& command_log();
+// --verbose: also the settings, load times and every frame's time.
+bool verbose();
+// Whether progress may rewrite its line: stderr is a terminal and not --quiet.
+bool log_is_terminal();
+
 inline void print_warnings(const std::vector<std::string>& warnings) {
-  for (const std::string& warning : warnings) std::cerr << "camanim: warning: " << warning << '\n';
+  for (const std::string& warning : warnings) command_log() << "camanim: warning: " << warning << '\n';
 }
 
 // "a|b|c" from a name table (kIntegrators, kToneMaps, ...), for --help.

@@ -1,7 +1,5 @@
 // `camanim denoise IN -o OUT [--frames LIST] [--temporal N]`: the denoise pass
 // over a finished EXR sequence rendered with --aov denoise (docs/denoise.md).
-#include <unistd.h>
-
 #include <iostream>
 
 #include "app/cli_common.hpp"
@@ -67,7 +65,7 @@ void add_denoise_command(CLI::App& app, CommandAction& action) {
   command->callback([o, &action] {
     action = [o] {
       o->job.output.tone_map = *parse_tone_map(o->tone_map);
-      run_denoise_job(o->job, std::cerr, isatty(STDERR_FILENO) != 0);
+      run_denoise_job(o->job, command_log(), log_is_terminal());
       return static_cast<int>(ExitCode::ok);
     };
   });

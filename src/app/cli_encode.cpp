@@ -1,6 +1,7 @@
 // `camanim encode PATTERN -o shot.mp4`: an image sequence to a video file (ffmpeg).
 #include <iostream>
 
+#include "app/cli_common.hpp"
 #include "app/commands.hpp"
 #include "camanim/base/errors.hpp"
 #include "camanim/video/video_encode.hpp"
@@ -63,7 +64,7 @@ void add_encode_command(CLI::App& app, CommandAction& action) {
       check_video_options(o->video);
       const std::vector<std::filesystem::path> files = sequence_frame_files(o->pattern, o->frames);
       const VideoReport report = encode_video(files, o->video, o->pattern);
-      std::cerr << "camanim: " << describe(report, o->video.output) << '\n';
+      command_log() << "camanim: " << describe(report, o->video.output) << '\n';
       return static_cast<int>(ExitCode::ok);
     };
   });

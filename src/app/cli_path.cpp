@@ -53,7 +53,7 @@ void add_import(CLI::App& path_command, CommandAction& action) {
       print_warnings(imported.warnings);
       parse_path_text(imported.path_text, o->output.string());  // what is written always reads back
       write_file_atomically(o->output, imported.path_text);
-      for (const std::string& note : imported.notes) std::cerr << "camanim: " << note << '\n';
+      for (const std::string& note : imported.notes) command_log() << "camanim: " << note << '\n';
       return static_cast<int>(ExitCode::ok);
     };
   });

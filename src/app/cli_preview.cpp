@@ -17,6 +17,7 @@ struct PreviewOptions {
   std::string resolution;
   std::string colour_by = "speed";
   std::string from, look_at;
+  std::string units;
   int camera = -1;
   bool no_contact_sheet = false;
 };
@@ -51,6 +52,7 @@ void apply_options(PreviewOptions& o) {
   if (job.scene_camera && job.from_look_at)
     throw InputError(located_message("", "--camera", "give either --camera or --from/--look-at, not both"));
   job.contact_sheet = !o.no_contact_sheet;
+  if (!o.units.empty()) job.units = *parse_length_unit(o.units);
 }
 
 }  // namespace
@@ -74,9 +76,13 @@ void add_preview_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::Range(1.0, 170.0))
       ->capture_default_str();
   command->add_option("--resolution", o->resolution, "WxH of the overview images (default 1280x720)");
-  command->add_option("--color-by", o->colour_by, "Path colour: speed (m/s) or time (s)")
+  command->add_option("--color-by", o->colour_by, "Path colour: speed (scene units per second, see --units) or time (s)")
       ->check(CLI::IsMember({"speed", "time"}))
       ->capture_default_str();
+  command->add_option("--units", o->units,
+                      "The scene's length unit, for path lengths, speeds and the scale bar: " + names(kLengthUnits) +
+                          " (default m, glTF's unit; the numbers are the scene's, only the unit label changes)")
+      ->check(CLI::IsMember(name_list(kLengthUnits)));
   command->add_option("--frustum-every", job.frustum_every, "Draw a camera frustum every N frames besides the keys' (0 = keys only)")
       ->check(CLI::Range(0, 1 << 20))
       ->capture_default_str();
@@ -106,7 +112,8 @@ void add_preview_command(CLI::App& app, CommandAction& action) {
   command->callback([o, &action] {
     action = [o] {
       apply_options(*o);
-      run_preview_job(o->job, std::cerr);
+      o->job.verbose = verbose();
+      run_preview_job(o->job, command_log(), log_is_terminal());
       return static_cast<int>(ExitCode::ok);
     };
   });

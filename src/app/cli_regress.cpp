@@ -2,6 +2,7 @@
 // their reference frames and pose goldens; --update rewrites what is missing or fails.
 #include <iostream>
 
+#include "app/cli_common.hpp"
 #include "app/commands.hpp"
 #include "camanim/base/errors.hpp"
 #include "camanim/regress/regress.hpp"
@@ -20,7 +21,9 @@ int run_regress_command(RegressCliOptions& o) {
   o.options.report_dir = o.report;
   o.options.junit_file = o.junit;
   const Manifest manifest = load_manifest(o.manifest);
-  const RegressRun run = run_regress(manifest, o.options, std::cerr);
+  o.options.verbose = verbose();
+  o.options.log_is_terminal = log_is_terminal();
+  const RegressRun run = run_regress(manifest, o.options, command_log());
   print_regress_table(run, std::cout);
   for (const std::string& line : run.changed) std::cout << "regress: " << line << '\n';
   write_regress_outputs(run, manifest, o.options);

@@ -1,8 +1,7 @@
 // `camanim render SCENE PATH -o OUT_PATTERN`: renders a shot to an image sequence.
-#include <unistd.h>
-
 #include <iostream>
 
+#include "app/cli_common.hpp"
 #include "app/cli_shot_options.hpp"
 #include "app/commands.hpp"
 #include "camanim/base/errors.hpp"
@@ -56,7 +55,8 @@ void add_render_command(CLI::App& app, CommandAction& action) {
     action = [o] {
       apply_shot_options(*o);
       apply_video_options(*o);
-      run_render_job(o->job, std::cerr, isatty(STDERR_FILENO) != 0, std::cout);
+      o->job.verbose = verbose();
+      run_render_job(o->job, command_log(), log_is_terminal(), std::cout);
       return static_cast<int>(ExitCode::ok);
     };
   });

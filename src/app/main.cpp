@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   camanim::app::add_denoise_command(app, action);
 
 #endif
+  camanim::app::add_verbosity_options(app);
 
   try {
     app.parse(argc, argv);

@@ -2,9 +2,9 @@
 set(cli_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(run_cli ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 
-# cli_test(NAME CODE [STDERR re] [STDOUT re] [EXPECTED file] [ONE_LINE] ARGS ...)
+# cli_test(NAME CODE [STDERR re] [STDOUT re] [EXPECTED file] [ONE_LINE] [EMPTY_STDERR] ARGS ...)
 function(cli_test name code)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "ONE_LINE" "STDERR;STDOUT;EXPECTED" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "ONE_LINE;EMPTY_STDERR" "STDERR;STDOUT;EXPECTED" "ARGS")
   # Arguments travel as one "|"-separated string: add_test would split a ";" list.
   list(JOIN arg_ARGS "|" joined_args)
   set(defines -DPROGRAM=$<TARGET_FILE:camanim> "-DARGS=${joined_args}" -DEXPECT_CODE=${code}
@@ -21,6 +21,9 @@ function(cli_test name code)
   if(arg_ONE_LINE)
     list(APPEND defines -DONE_LINE_ERROR=1)
   endif()
+  if(arg_EMPTY_STDERR)
+    list(APPEND defines -DEMPTY_STDERR=1)
+  endif()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defines} -P ${run_cli})
 endfunction()
 
@@ -35,6 +38,8 @@ cli_test(sample_scene_as_path 2 ONE_LINE STDERR "colonnade.glb: is a glTF binary
          ARGS sample scenes/colonnade.glb)
 cli_test(sample_help 0 STDOUT "--format" ARGS sample --help)
 cli_test(lint_help 0 STDOUT "Exit codes" ARGS lint --help)
+cli_test(sample_quiet 0 EMPTY_STDERR STDOUT "frame" ARGS sample tests/cli/data/unnormalised.json -q)
+cli_test(path_export_help_quiet 0 STDOUT "--quiet" ARGS path export --help)
 
 # Golden exports of a committed example path (regenerate with the command in the message).
 cli_test(sample_jsonl 0 EXPECTED ${cli_data}/example.sample.jsonl ARGS sample tests/cli/data/example.json)
@@ -72,6 +77,25 @@ if(CAMANIM_RENDERING)
   cli_test(info_colonnade 0 STDOUT "triangles: 52582 unique, 361346 instanced" ARGS info scenes/colonnade.glb)
   cli_test(render_small 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb paths/flythrough.json
            -o "${render_out}/frame_####.png" --frames 5 --resolution 64x36 --integrator preview --spp 1 --overwrite)
+  # -q/--quiet and -v/--verbose on every command; the summary says where the frames went.
+  cli_test(render_summary 0 STDERR "frame 1/1 \\(frame 0005\\)[^\n]*\n1 frame in [0-9]+:[0-9][0-9] \\([0-9.]+ s/frame, [0-9.]+ Mrays/s\\), written to [^\n]*render_out/summary_####.png\n$"
+           ARGS render scenes/colonnade.glb paths/flythrough.json -o "${render_out}/summary_####.png" --frames 5
+           --resolution 32x18 --integrator preview --spp 1 --overwrite)
+  cli_test(render_quiet 0 EMPTY_STDERR ARGS render scenes/colonnade.glb paths/flythrough.json -o "${render_out}/quiet_####.png"
+           --frames 5,6 --resolution 32x18 --integrator preview --spp 1 --overwrite -q)
+  cli_test(render_verbose 0 STDERR "camanim: settings [^\n]*integrator=preview.*frame 2/2 \\(frame 0006\\)[^\n]* took [0-9.]+ s\n"
+           ARGS render scenes/colonnade.glb paths/flythrough.json -o "${render_out}/verbose_####.png"
+           --frames 5,6 --resolution 32x18 --integrator preview --spp 1 --overwrite --verbose)
+  cli_test(render_quiet_verbose 2 ONE_LINE STDERR "--quiet excludes --verbose|--verbose excludes --quiet"
+           ARGS render scenes/colonnade.glb paths/flythrough.json -o "${render_out}/qv_####.png" -q -v)
+  cli_test(render_quiet_error 2 ONE_LINE STDERR "no_scene.glb" ARGS render tests/cli/data/no_scene.glb paths/orbit.json
+           -o "${render_out}/x_####.png" -q)
+  cli_test(preview_quiet 0 EMPTY_STDERR ARGS preview scenes/colonnade.glb paths/flythrough.json -o "${render_out}/preview_quiet"
+           --resolution 48x27 --spp 1 --no-contact-sheet --views top --overwrite --quiet)
+  cli_test(preview_summary 0 STDERR "camanim: preview: 1 file written to [^\n]*preview_summary in [0-9]+:[0-9][0-9]\n$"
+           ARGS preview scenes/colonnade.glb paths/flythrough.json -o "${render_out}/preview_summary"
+           --resolution 48x27 --spp 1 --no-contact-sheet --views top --overwrite)
+  cli_test(regress_help_quiet 0 STDOUT "-q,--quiet.*-v,--verbose" ARGS regress --help)
   cli_test(render_exr_aovs 0 ARGS render scenes/colonnade.glb paths/flythrough.json
            -o ${render_out}/aov_%04d.exr --frames 5 --resolution 32x18 --integrator eyelight --aov depth,normal,albedo,alpha
            --overwrite)

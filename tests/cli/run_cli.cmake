@@ -1,6 +1,6 @@
 # Runs one camanim command and checks its exit code, stderr and stdout.
 # -D PROGRAM=exe ARGS="arg|arg|..."  EXPECT_CODE=N  [STDERR_REGEX=re] [STDOUT_REGEX=re]
-# [EXPECTED_STDOUT=file]  [WORKING_DIRECTORY=dir]
+# [EXPECTED_STDOUT=file]  [WORKING_DIRECTORY=dir]  [EMPTY_STDERR=1]
 if(NOT DEFINED WORKING_DIRECTORY)
   set(WORKING_DIRECTORY ".")
 endif()
@@ -13,6 +13,9 @@ if(NOT code STREQUAL "${EXPECT_CODE}")
 endif()
 if(DEFINED STDERR_REGEX AND NOT err MATCHES "${STDERR_REGEX}")
   message(FATAL_ERROR "stderr does not match '${STDERR_REGEX}':\n${err}")
+endif()
+if(DEFINED EMPTY_STDERR AND NOT err STREQUAL "")
+  message(FATAL_ERROR "expected nothing on stderr, got:\n${err}")
 endif()
 if(DEFINED STDOUT_REGEX AND NOT out MATCHES "${STDOUT_REGEX}")
   message(FATAL_ERROR "stdout does not match '${STDOUT_REGEX}':\n${out}")

@@ -5,13 +5,16 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "camanim/base/errors.hpp"
 #include "camanim/overlay/path_plot.hpp"
+#include "camanim/overlay/display_units.hpp"
 #include "camanim/pipeline/preview_job.hpp"
 #include "support/temp_folder.hpp"
 
@@ -138,4 +141,55 @@ TEST_CASE("overlay: keys are placed at the shot time the camera passes them", "[
   }
   CHECK(plot.keys.front().shot_time == Approx(0.0));
   CHECK(plot.keys.back().shot_time == Approx(plot.duration));
+}
+
+TEST_CASE("overlay: every overview of a dolly past the engine shows the engine, clear of the caption", "[render][slow]") {
+  const fs::path engine = "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+  if (!fs::exists(engine)) {
+    if (std::getenv("CI")) FAIL("assimp-testmodels missing under CI");
+    return;
+  }
+  TempFolder dir;
+  PreviewJob job = small_job(dir / "out");
+  job.shot.scene_file = engine;
+  job.shot.path_file = fs::path(CAMANIM_TEST_DATA) / "overlay" / "data" / "engine_dolly.json";
+  job.width = 320;
+  job.height = 180;
+  job.contact_sheet = false;
+  job.units = parse_length_unit("mm");
+  std::ostringstream log;
+  const PreviewReport report = run_preview_job(job, log);
+  CHECK(report.warnings.empty());  // --units given: no hint about millimetres
+  REQUIRE(report.cameras.size() == 3);
+  REQUIRE_FALSE(report.subject.empty());
+  // The engine's bounds (371 x 181 x 140 mm half extents) are the subject.
+  CHECK(report.subject.upper.x - report.subject.lower.x > 700.0);
+  for (std::size_t v = 0; v < report.cameras.size(); ++v) {
+    const FrameCamera& camera = report.cameras[v];
+    const OverlayLayout& layout = report.layouts[v];
+    INFO("view " << v);
+    // The caption is the obstacle at the top left; the subject lies below it and inside the image.
+    double caption_bottom = 0.0;
+    for (const TextBox& box : layout.obstacles)
+      if (box.corner0.y < 0.2 * camera.height) caption_bottom = std::max(caption_bottom, box.corner1.y);
+    CHECK(caption_bottom > 0.0);
+    for (const glm::dvec3& corner : box_corners(report.subject)) {
+      const auto p = project_point(camera, corner);
+      REQUIRE(p);
+      CHECK(p->pixel.x >= 0.0);
+      CHECK(p->pixel.x <= camera.width);
+      CHECK(p->pixel.y >= caption_bottom - 0.5);
+      CHECK(p->pixel.y <= camera.height);
+    }
+    for (std::size_t i = 0; i < layout.labels.size(); ++i)
+      for (std::size_t j = i + 1; j < layout.labels.size(); ++j) CHECK_FALSE(overlaps(layout.labels[i].box, layout.labels[j].box));
+  }
+
+  // Without --units the speeds would read as metres per second: a one-line hint says how to fix it.
+  job.units.reset();
+  job.overwrite = true;
+  job.views = {OverviewView::top};
+  const PreviewReport hinted = run_preview_job(job, log);
+  REQUIRE(hinted.warnings.size() == 1);
+  CHECK_THAT(hinted.warnings[0], Contains("2CylinderEngine.glb") && Contains("--units mm"));
 }

@@ -17,7 +17,6 @@ namespace camanim {
 
 namespace {
 
-constexpr int kLabelPadding = 4;  // pixels between a label's text and its box edge
 
 // Premultiplied "over" of an unassociated colour with extra coverage onto one pixel.
 void blend_pixel(Canvas& canvas, int x, int y, const Colour& colour, float coverage) {
@@ -173,9 +172,12 @@ void fill_rect(Canvas& canvas, glm::dvec2 corner0, glm::dvec2 corner1, const Col
     }
 }
 
+int label_padding(int font_size) { return std::max(2, font_size / 4); }
+
 TextBox measure_label(std::string_view text, int font_size, glm::dvec2 anchor_point, TextAnchor anchor) {
   const OIIO::ROI size = checked_text_size(text, font_size);
-  const glm::dvec2 extent(size.width() + 2 * kLabelPadding, size.height() + 2 * kLabelPadding);
+  const int padding = label_padding(font_size);
+  const glm::dvec2 extent(size.width() + 2 * padding, size.height() + 2 * padding);
   glm::dvec2 corner = anchor_point;
   switch (anchor) {
     case TextAnchor::top_left: break;
@@ -195,7 +197,7 @@ TextBox draw_label(Canvas& canvas, std::string_view text, int font_size, glm::dv
   const OIIO::ROI size = checked_text_size(text, font_size);
   // text_size() is relative to the first baseline's left end.
   draw_text(canvas, text, font_size,
-            box.corner0 + glm::dvec2(kLabelPadding - size.xbegin, kLabelPadding - size.ybegin), text_colour);
+            box.corner0 + glm::dvec2(label_padding(font_size) - size.xbegin, label_padding(font_size) - size.ybegin), text_colour);
   return box;
 }
 

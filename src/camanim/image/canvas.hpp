@@ -60,6 +60,9 @@ struct TextBox {
   glm::dvec2 corner1{0.0};  // bottom right
 };
 
+// Pixels between a label's text and its box edge: a quarter of the font size, at least 2.
+int label_padding(int font_size);
+
 // The box a label drawn with draw_label() would cover (text plus padding).
 TextBox measure_label(std::string_view text, int font_size, glm::dvec2 anchor_point, TextAnchor anchor);
 

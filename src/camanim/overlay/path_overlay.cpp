@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 
 #include "camanim/camera/look_at.hpp"
+#include "camanim/overlay/overview_annotations.hpp"
 #include "camanim/overlay/projection.hpp"
 #include "camanim/render/ray_tracer.hpp"
 
@@ -17,8 +20,7 @@ const Colour kKeyColour(1.0f, 1.0f, 1.0f, 1.0f);
 const Colour kFrustumColour(0.92f, 0.92f, 0.92f, 0.75f);
 const Colour kLookAtColour(1.0f, 0.35f, 0.85f, 1.0f);
 const Colour kUpcomingColour(1.0f, 0.85f, 0.1f, 1.0f);
-
-int auto_font_size(int requested, int height) { return requested > 0 ? requested : std::max(12, height / 48); }
+const Colour kFlaggedColour(1.0f, 0.1f, 0.1f, 0.9f);
 
 Colour with_alpha(Colour colour, float alpha) {
   colour.a *= alpha;
@@ -137,30 +139,46 @@ void draw_frustum(Canvas& canvas, const FrameCamera& view, const CameraPose& pos
   }
 }
 
-// Places a label near `point`, trying four sides, avoiding boxes already placed.
-void place_label(Canvas& canvas, std::vector<TextBox>& placed, const std::string& text, int font_size, glm::dvec2 point,
-                 double offset, const Colour& text_colour = Colour(1.0f)) {
-  const std::pair<glm::dvec2, TextAnchor> candidates[] = {
-      {point + glm::dvec2(offset, -offset), TextAnchor::bottom_left},
-      {point + glm::dvec2(offset, offset), TextAnchor::top_left},
-      {point + glm::dvec2(-offset, -offset), TextAnchor::bottom_right},
-      {point + glm::dvec2(-offset, offset), TextAnchor::top_right},
-  };
-  auto overlaps = [&](const TextBox& box) {
-    if (box.corner0.x < 0 || box.corner0.y < 0 || box.corner1.x > canvas.width || box.corner1.y > canvas.height) return true;
-    for (const TextBox& other : placed)
-      if (box.corner0.x < other.corner1.x && other.corner0.x < box.corner1.x && box.corner0.y < other.corner1.y &&
-          other.corner0.y < box.corner1.y)
-        return true;
-    return false;
-  };
-  for (const auto& [anchor_point, anchor] : candidates) {
-    const TextBox box = measure_label(text, font_size, anchor_point, anchor);
-    if (overlaps(box)) continue;
-    placed.push_back(draw_label(canvas, text, font_size, anchor_point, anchor, text_colour));
-    return;
+// Key labels: laid out one by one, then drawn (leader lines first, so none crosses a label drawn earlier).
+class KeyLabels {
+ public:
+  KeyLabels(LabelLayout& labels, OverlayLayout& layout, int font_size) : labels_(labels), layout_(layout), font_size_(font_size) {}
+
+  // Places `text`, or `short_text` when it finds no room, joined to `point` by a leader line when moved far.
+  void add(const std::string& text, const std::string& short_text, glm::dvec2 point, double offset) {
+    for (const std::string* candidate : {&text, &short_text}) {
+      const TextBox size = measure_label(*candidate, font_size_, {0.0, 0.0}, TextAnchor::top_left);
+      const auto box = labels_.place(point, size.corner1 - size.corner0, offset);
+      if (!box) continue;
+      const glm::dvec2 nearest = glm::clamp(point, box->corner0, box->corner1);
+      layout_.labels.push_back({*candidate, *box, point, glm::length(nearest - point) > 1.6 * offset});
+      return;
+    }
+    layout_.dropped.push_back(text);
   }
-  placed.push_back(draw_label(canvas, text, font_size, candidates[0].first, candidates[0].second, text_colour));
+
+  void draw(Canvas& canvas) const {
+    for (std::size_t i = 0; i < layout_.labels.size(); ++i) {
+      const PlacedLabel& label = layout_.labels[i];
+      if (!label.leader) continue;
+      const glm::dvec2 nearest = glm::clamp(label.point, label.box.corner0, label.box.corner1);
+      draw_line(canvas, label.point, nearest, kOutline, StrokeStyle{2.5});
+      draw_line(canvas, label.point, nearest, Colour(1.0f, 1.0f, 1.0f, 0.85f), StrokeStyle{1.0});
+    }
+    for (std::size_t i = 0; i < layout_.labels.size(); ++i)
+      draw_label(canvas, layout_.labels[i].text, font_size_, layout_.labels[i].box.corner0, TextAnchor::top_left);
+  }
+
+ private:
+  LabelLayout& labels_;
+  OverlayLayout& layout_;
+  int font_size_;
+};
+
+// Marker boxes: a label covers no marker, its own included.
+TextBox marker_box(glm::dvec2 centre, double radius) {
+  const double r = radius + 1.5;
+  return {centre - glm::dvec2(r), centre + glm::dvec2(r)};
 }
 
 void draw_key_marker(Canvas& canvas, glm::dvec2 centre, double radius, bool hidden) {
@@ -179,49 +197,6 @@ void draw_cross(Canvas& canvas, glm::dvec2 centre, double size, const Colour& co
     draw_line(canvas, centre - glm::dvec2(size, size), centre + glm::dvec2(size, size), c, StrokeStyle{width});
     draw_line(canvas, centre - glm::dvec2(size, -size), centre + glm::dvec2(size, -size), c, StrokeStyle{width});
   }
-}
-
-// Speed or time legend: a colour bar with its scale, and the two line styles. Bottom right.
-TextBox draw_legend(Canvas& canvas, const PathPlot& plot, ColourBy by, int font_size, double path_width) {
-  const double scale = font_size / 15.0;
-  const double bar_width = 300.0 * scale, bar_height = 12.0 * scale, pad = 10.0 * scale;
-  const double line_height = font_size * 1.45;
-  const double box_width = bar_width + 2 * pad;
-  const double box_height = pad + line_height + bar_height + 4 * scale + line_height + line_height + pad;
-  const glm::dvec2 corner1(canvas.width - 12.0 * scale, canvas.height - 12.0 * scale);
-  const glm::dvec2 corner0 = corner1 - glm::dvec2(box_width, box_height);
-  fill_rect(canvas, corner0, corner1, Colour(0.0f, 0.0f, 0.0f, 0.6f));
-  const bool by_speed = by == ColourBy::speed;
-  const double top_value = by_speed ? plot.max_speed : plot.duration;
-  double y = corner0.y + pad + font_size;
-  draw_text(canvas, by_speed ? "path colour: speed (m/s)" : "path colour: time (s)", font_size, {corner0.x + pad, y},
-            Colour(1.0f));
-  y += line_height - font_size + 4 * scale;
-  const double bar_x = corner0.x + pad;
-  for (int i = 0; i < static_cast<int>(std::ceil(bar_width)); ++i)
-    fill_rect(canvas, {bar_x + i, y}, {std::min(bar_x + i + 1, bar_x + bar_width), y + bar_height},
-              scale_colour(i / bar_width));
-  y += bar_height + 4 * scale + font_size;
-  const int decimals = top_value >= 10.0 ? 0 : 1;
-  const std::string labels[3] = {"0", format_fixed(top_value * 0.5, decimals), format_fixed(top_value, decimals)};
-  for (int i = 0; i < 3; ++i) {
-    const TextBox box = measure_label(labels[i], font_size, {0, 0}, TextAnchor::top_left);
-    const double text_width = box.corner1.x - box.corner0.x - 8.0;
-    draw_text(canvas, labels[i], font_size, {bar_x + bar_width * i * 0.5 - text_width * i * 0.5, y}, Colour(0.9f, 0.9f, 0.9f, 1.0f));
-  }
-  y += line_height * 0.5 + 2 * scale;
-  // Line styles.
-  const double sample = 40.0 * scale;
-  const glm::dvec2 solid_a(bar_x, y + font_size * 0.5), solid_b(bar_x + sample, y + font_size * 0.5);
-  draw_line(canvas, solid_a, solid_b, kOutline, StrokeStyle{path_width + 3.0});
-  draw_line(canvas, solid_a, solid_b, scale_colour(0.5), StrokeStyle{path_width});
-  draw_text(canvas, "visible", font_size, {solid_b.x + 6 * scale, y + font_size * 0.9}, Colour(1.0f));
-  const double second = bar_x + bar_width * 0.45;
-  const glm::dvec2 dash_a(second, y + font_size * 0.5), dash_b(second + sample, y + font_size * 0.5);
-  draw_line(canvas, dash_a, dash_b, with_alpha(scale_colour(0.5), 0.6f),
-            StrokeStyle{path_width * 0.8, path_width * 2.5, path_width * 2.0});
-  draw_text(canvas, "behind geometry", font_size, {dash_b.x + 6 * scale, y + font_size * 0.9}, Colour(1.0f));
-  return {corner0, corner1};
 }
 
 std::vector<Colour> sample_colours(const PathPlot& plot, ColourBy by) {
@@ -251,80 +226,178 @@ PathVisibility path_visibility(const render::RayTracer& tracer, const FrameCamer
 }
 
 std::vector<std::string> describe_shot(const std::string& scene_name, const std::string& path_name, const Shot& shot,
-                                       const PathPlot& plot) {
-  return {scene_name + "  |  " + path_name,
-          std::to_string(shot.frame_count()) + " frames at " + format_fixed(shot.fps(), shot.fps() == std::floor(shot.fps()) ? 0 : 2) +
-              " fps  |  " + format_fixed(plot.duration, 2) + " s  |  path " + format_fixed(plot.length, 1) +
-              " m  |  max speed " + format_fixed(plot.max_speed, 2) + " m/s"};
+                                       const PathPlot& plot, const LengthUnit& unit) {
+  const int length_decimals = plot.length >= 100.0 ? 0 : 1;
+  return {scene_name,
+          path_name,
+          std::to_string(shot.frame_count()) + " frames at " + format_fixed(shot.fps(), shot.fps() == std::floor(shot.fps()) ? 0 : 2) + " fps",
+          format_fixed(plot.duration, 2) + " s",
+          "path " + format_length(plot.length, length_decimals, unit),
+          "max speed " + format_fixed(plot.max_speed, plot.max_speed >= 100.0 ? 0 : 2) + " " + speed_unit(unit)};
+}
+
+namespace {
+
+int caption_lines(int height) { return height >= 400 ? 3 : 2; }
+
+std::vector<std::string> caption_text(int width, int height, const OverviewOverlayOptions& options, const OverlayMetrics& metrics) {
+  return pack_caption(options.caption, metrics.font_size, width - 2.0 * metrics.gap - 8.0, caption_lines(height));
+}
+
+bool in_flagged(const std::vector<FrameRange>& flagged, double frame) {
+  for (const FrameRange& range : flagged)
+    if (frame >= range.first - 0.5 && frame <= range.last + 0.5) return true;
+  return false;
+}
+
+// Flagged stretches: a wide red casing under the path, so its speed colours still show.
+void draw_flagged(Canvas& canvas, const FrameCamera& view, const PathPlot& plot, const Shot& shot,
+                  const std::vector<FrameRange>& flagged, double width, double near) {
+  if (flagged.empty()) return;
+  std::vector<glm::dvec2> run;
+  const auto flush = [&] {
+    if (!run.empty()) draw_polyline(canvas, run, std::span<const Colour>(&kFlaggedColour, 1), StrokeStyle{width * 2.4});
+    run.clear();
+  };
+  for (const PlotSample& sample : plot.samples) {
+    const auto p = project_point(view, sample.position, near);
+    if (!p || !in_flagged(flagged, sample.shot_time * shot.fps())) {
+      flush();
+      continue;
+    }
+    run.push_back(p->pixel);
+  }
+  flush();
+}
+
+// The key's label and its fallback when room is short: "K3 gate  4.60 s", "K3".
+std::pair<std::string, std::string> key_texts(const CameraPath& path, const KeyPass& key, const std::string& suffix) {
+  const std::string& name = path.keyframes[static_cast<std::size_t>(key.key)].name;
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "K" + string.
+  std::string short_text = "K";
+  short_text += std::to_string(key.key);
+  std::string text = short_text;
+  if (!name.empty()) text += " " + name;
+  text += suffix;
+  return {text, short_text};
+}
+
+}  // namespace
+
+FrameMargins overview_margins(int width, int height, Projection projection, const PathPlot& plot,
+                              const OverviewOverlayOptions& options) {
+  const OverlayMetrics metrics = overlay_metrics(height, options.font_size, options.path_width);
+  const TextBox caption = draw_caption(nullptr, caption_text(width, height, options, metrics), metrics);
+  const TextBox legend = draw_legend(nullptr, width, height, plot, options.colour_by, options.unit, !options.flagged.empty(), metrics);
+  FrameCamera probe;
+  probe.projection = projection;
+  probe.width = width;
+  probe.height = height;
+  const TextBox scale = draw_scale_and_axes(nullptr, probe, options.unit, metrics);
+  const double bottom = std::max(legend.corner1.y - legend.corner0.y, scale.corner1.y - scale.corner0.y);
+  FrameMargins margins;
+  margins.left = margins.right = 0.03;
+  margins.top = (caption.corner1.y + metrics.gap) / height;
+  margins.bottom = (bottom + 2.0 * metrics.gap) / height;
+  return margins;
 }
 
 Canvas draw_overview_overlay(const FrameCamera& view, const CameraPath& path, const Shot& shot, const PathPlot& plot,
-                             const PathVisibility& visibility, const OverviewOverlayOptions& options) {
+                             const PathVisibility& visibility, const OverviewOverlayOptions& options, OverlayLayout* layout_out) {
   Canvas canvas(view.width, view.height);
-  const int font_size = auto_font_size(options.font_size, view.height);
-  const double path_width = options.path_width > 0.0 ? options.path_width : std::max(2.5, view.height / 200.0);
+  const OverlayMetrics metrics = overlay_metrics(view.height, options.font_size, options.path_width);
+  const int font_size = metrics.font_size;
+  const double path_width = metrics.path_width;
   const double near = kOverlayNear;
   const double aspect = static_cast<double>(path.width) / path.height;
   auto key_hidden = [&](std::size_t k) { return k < visibility.keys_hidden.size() && visibility.keys_hidden[k]; };
-
-  // Frusta under everything else: every N frames (faint), then the keys (white).
-  if (options.frustum_every > 0) {
-    for (int frame = 0; frame < shot.frame_count(); frame += options.frustum_every)
-      draw_frustum(canvas, view, shot.sample(frame).pose, aspect, options.frustum_depth * 0.8,
-                   with_alpha(kFrustumColour, 0.45f), 1.0, near);
-  }
   const double begin_time = shot.track().begin_time();
-  for (std::size_t k = 0; k < plot.keys.size(); ++k) {
-    const CameraPose pose = shot.sample_at_time(begin_time + plot.keys[k].shot_time).pose;
-    draw_frustum(canvas, view, pose, aspect, options.frustum_depth, with_alpha(kKeyColour, key_hidden(k) ? 0.45f : 0.95f),
-                 std::max(1.5, path_width * 0.6), near);
+
+  // Frusta under everything else: the keys' (white), then every N frames (faint)
+  // where no frustum is drawn yet within `spacing` pixels, so they never pile up.
+  const double spacing = 3.0 * font_size;
+  std::vector<glm::dvec2> apexes;
+  std::vector<CameraPose> key_poses;
+  for (const KeyPass& key : plot.keys) {
+    key_poses.push_back(shot.sample_at_time(begin_time + key.shot_time).pose);
+    if (const auto p = project_point(view, key.position, near)) apexes.push_back(p->pixel);
   }
+  if (options.frustum_every > 0) {
+    for (int frame = 0; frame < shot.frame_count(); frame += options.frustum_every) {
+      const CameraPose pose = shot.sample(frame).pose;
+      const auto p = project_point(view, pose.position, near);
+      if (!p) continue;
+      const bool crowded = std::any_of(apexes.begin(), apexes.end(), [&](glm::dvec2 other) { return glm::length(other - p->pixel) < spacing; });
+      if (crowded) continue;
+      apexes.push_back(p->pixel);
+      draw_frustum(canvas, view, pose, aspect, options.frustum_depth * 0.8, with_alpha(kFrustumColour, 0.45f), 1.0, near);
+    }
+  }
+  for (std::size_t k = 0; k < plot.keys.size(); ++k)
+    draw_frustum(canvas, view, key_poses[k], aspect, options.frustum_depth, with_alpha(kKeyColour, key_hidden(k) ? 0.45f : 0.95f),
+                 std::max(1.0, path_width * 0.6), near);
 
   // Look-at targets: a dotted line from the key to its target, and a cross.
+  std::vector<glm::dvec2> crosses;
   for (const KeyPass& key : plot.keys) {
     const auto& target = path.keyframes[static_cast<std::size_t>(key.key)].look_at;
     if (!target) continue;
     draw_world_line(canvas, view, key.position, *target, with_alpha(kLookAtColour, 0.85f),
-                    StrokeStyle{1.5, 3.0, 4.0}, near);
-    if (const auto p = project_point(view, *target, near)) draw_cross(canvas, p->pixel, 5.0 * font_size / 15.0, kLookAtColour);
+                    StrokeStyle{std::max(1.0, path_width * 0.5), 1.2 * path_width, 1.6 * path_width}, near);
+    if (const auto p = project_point(view, *target, near)) {
+      draw_cross(canvas, p->pixel, 0.33 * font_size, kLookAtColour);
+      crosses.push_back(p->pixel);
+    }
   }
 
+  draw_flagged(canvas, view, plot, shot, options.flagged, path_width, near);
   draw_runs(canvas, view, path_runs(plot, visibility.samples_hidden, sample_colours(plot, options.colour_by)), path_width, near);
 
-  // Overlays that must stay readable: legend and caption first, so key labels avoid them.
-  std::vector<TextBox> placed;
-  placed.push_back(draw_legend(canvas, plot, options.colour_by, font_size, path_width));
-  if (!options.caption.empty()) {
-    std::string caption;
-    for (const std::string& line : options.caption) caption += (caption.empty() ? "" : "\n") + line;
-    placed.push_back(draw_label(canvas, caption, font_size, {12.0, 12.0}, TextAnchor::top_left));
-  }
-  const double radius = std::max(4.0, font_size * 0.38);
+  // What must stay readable comes first; key labels then avoid it, the markers and each other.
+  OverlayLayout layout;
+  layout.width = view.width;
+  layout.height = view.height;
+  LabelLayout labels(view.width, view.height);
+  const auto reserve = [&](const TextBox& box) {
+    if (box.corner1.x <= box.corner0.x) return;
+    labels.add_obstacle(box);
+    layout.obstacles.push_back(box);
+  };
+  reserve(draw_legend(&canvas, view.width, view.height, plot, options.colour_by, options.unit, !options.flagged.empty(), metrics));
+  reserve(draw_scale_and_axes(&canvas, view, options.unit, metrics));
+  reserve(draw_caption(&canvas, caption_text(view.width, view.height, options, metrics), metrics));
+  std::vector<glm::dvec2> path_pixels;
+  for (const PlotSample& sample : plot.samples)
+    if (const auto p = project_point(view, sample.position, near)) path_pixels.push_back(p->pixel);
+  labels.add_soft_points(path_pixels);
+  for (const glm::dvec2& cross : crosses) reserve(marker_box(cross, 0.33 * font_size + 1.0));
+
+  const double radius = metrics.marker_radius;
+  std::vector<std::optional<glm::dvec2>> markers;
   for (std::size_t k = 0; k < plot.keys.size(); ++k) {
     const auto p = project_point(view, plot.keys[k].position, near);
+    markers.push_back(p ? std::optional(p->pixel) : std::nullopt);
     if (!p) continue;
     draw_key_marker(canvas, p->pixel, radius, key_hidden(k));
+    reserve(marker_box(p->pixel, radius));
+    layout.markers.push_back({p->pixel, radius, view.projection == Projection::perspective ? p->depth : 0.0});
   }
+  KeyLabels key_labels(labels, layout, font_size);
   for (std::size_t k = 0; k < plot.keys.size(); ++k) {
-    const auto p = project_point(view, plot.keys[k].position, near);
-    if (!p) continue;
-    const KeyPass& key = plot.keys[k];
-    const std::string& name = path.keyframes[static_cast<std::size_t>(key.key)].name;
-    // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "K" + string.
-    std::string text = "K";
-    text += std::to_string(key.key);
-    if (!name.empty()) text += " " + name;
-    text += "  " + format_fixed(key.shot_time, 2) + " s";
-    place_label(canvas, placed, text, font_size, p->pixel, radius + 3.0);
+    if (!markers[k]) continue;
+    const auto [text, short_text] = key_texts(path, plot.keys[k], "  " + format_fixed(plot.keys[k].shot_time, 2) + " s");
+    key_labels.add(text, short_text, *markers[k], radius + 0.3 * font_size);
   }
+  key_labels.draw(canvas);
+  if (layout_out) *layout_out = std::move(layout);
   return canvas;
 }
 
 Canvas draw_frame_overlay(const FrameCamera& camera, const CameraPath& path, const Shot& shot, int frame,
-                          const render::RayTracer* tracer, const FrameOverlayOptions& options) {
+                          const render::RayTracer* tracer, const FrameOverlayOptions& options, OverlayLayout* layout_out) {
   Canvas canvas(camera.width, camera.height);
-  const int font_size = auto_font_size(options.font_size, camera.height);
-  const double width = std::max(2.5, camera.height / 220.0);
+  const OverlayMetrics metrics = overlay_metrics(camera.height, options.font_size);
+  const int font_size = metrics.font_size;
   const double now = frame / shot.fps();
   // Closer than this the path is under the lens: the near plane for frame overlays.
   const double near = 0.05;
@@ -336,27 +409,56 @@ Canvas draw_frame_overlay(const FrameCamera& camera, const CameraPath& path, con
     const double ahead = options.lookahead > 0.0 ? (sample.shot_time - now) / options.lookahead : 0.0;
     colours.push_back(with_alpha(kUpcomingColour, static_cast<float>(1.0 - 0.6 * ahead)));
   }
-  if (!plot.degenerate) draw_runs(canvas, camera, path_runs(plot, visibility.samples_hidden, colours), width, near);
+  if (!plot.degenerate) draw_runs(canvas, camera, path_runs(plot, visibility.samples_hidden, colours), metrics.path_width, near);
 
-  // Upcoming keys, beyond the current moment, in order.
-  const PathPlot keys = plot_path(path, shot, 1.0, now + 1e-6, -1.0);
-  std::vector<TextBox> placed;
-  int marked = 0;
-  for (const KeyPass& key : keys.keys) {
-    if (marked >= options.next_keys) break;
-    ++marked;
-    const auto p = project_point(camera, key.position, near);
-    if (!p || !in_view(camera, key.position, near)) continue;
-    draw_key_marker(canvas, p->pixel, std::max(4.0, font_size * 0.38), false);
-    std::string text = "K";
-    text += std::to_string(key.key);
-    text += " in " + format_fixed(key.shot_time - now, 1) + " s";
-    place_label(canvas, placed, text, font_size, p->pixel, font_size * 0.6);
-  }
-
+  OverlayLayout layout;
+  layout.width = camera.width;
+  layout.height = camera.height;
+  LabelLayout labels(camera.width, camera.height);
   const std::string stamp = "frame " + std::to_string(frame) + " / " + std::to_string(shot.frame_count() - 1) + "   t " +
                             format_fixed(now, 3) + " s / " + format_fixed(shot.clock().duration(), 2) + " s";
-  draw_label(canvas, stamp, font_size, {12.0, camera.height - 12.0}, TextAnchor::bottom_left);
+  const TextBox stamp_box = draw_label(canvas, stamp, font_size, {metrics.gap, camera.height - metrics.gap}, TextAnchor::bottom_left);
+  labels.add_obstacle(stamp_box);
+  layout.obstacles.push_back(stamp_box);
+
+  // Upcoming keys in view, beyond the current moment, in order; sized by distance.
+  const PathPlot keys = plot_path(path, shot, 1.0, now + 1e-6, -1.0);
+  struct Marked {
+    const KeyPass* key;
+    Projected projected;
+  };
+  std::vector<Marked> marked;
+  for (const KeyPass& key : keys.keys) {
+    if (static_cast<int>(marked.size()) >= options.next_keys) break;
+    const auto p = project_point(camera, key.position, near);
+    if (!p || !in_view(camera, key.position, near)) {
+      marked.push_back({&key, Projected{glm::dvec2(-1.0), -1.0}});  // counts towards next_keys, not drawn
+      continue;
+    }
+    marked.push_back({&key, *p});
+  }
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Marked& m : marked)
+    if (m.projected.depth > 0.0) nearest = std::min(nearest, m.projected.depth);
+  std::vector<double> radii;
+  for (const Marked& m : marked) {
+    const double shrink = m.projected.depth > 0.0 ? std::clamp(nearest / m.projected.depth, 0.4, 1.0) : 0.0;
+    radii.push_back(metrics.marker_radius * shrink);
+    if (m.projected.depth <= 0.0) continue;
+    draw_key_marker(canvas, m.projected.pixel, radii.back(), false);
+    layout.markers.push_back({m.projected.pixel, radii.back(), m.projected.depth});
+    const TextBox box = marker_box(m.projected.pixel, radii.back());
+    labels.add_obstacle(box);
+    layout.obstacles.push_back(box);
+  }
+  KeyLabels key_labels(labels, layout, font_size);
+  for (std::size_t i = 0; i < marked.size(); ++i) {
+    if (marked[i].projected.depth <= 0.0) continue;
+    const auto [text, short_text] = key_texts(path, *marked[i].key, " in " + format_fixed(marked[i].key->shot_time - now, 1) + " s");
+    key_labels.add(text, short_text, marked[i].projected.pixel, radii[i] + 0.3 * font_size);
+  }
+  key_labels.draw(canvas);
+  if (layout_out) *layout_out = std::move(layout);
   return canvas;
 }
 

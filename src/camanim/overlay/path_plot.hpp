@@ -24,7 +24,7 @@ struct ColourByInfo {
 };
 
 inline constexpr std::array<ColourByInfo, 2> kColourBy{{
-    {ColourBy::speed, "speed", "path colour shows the camera's speed in m/s (the default)"},
+    {ColourBy::speed, "speed", "path colour shows the camera's speed in scene units per second (the default)"},
     {ColourBy::time, "time", "path colour shows the shot time in seconds"},
 }};
 
@@ -33,7 +33,7 @@ std::optional<ColourBy> parse_colour_by(std::string_view name);
 struct PlotSample {
   double shot_time = 0.0;  // seconds from the shot's first frame
   glm::dvec3 position{0.0};
-  double speed = 0.0;  // m/s
+  double speed = 0.0;  // scene units per second
 };
 
 // When the shot passes a key (keys outside the sampled span, e.g. phantom ends, are left out).
@@ -47,8 +47,8 @@ struct PathPlot {
   std::vector<PlotSample> samples;  // increasing shot_time, first at 0, last at the shot's end
   std::vector<KeyPass> keys;
   double duration = 0.0;    // seconds
-  double length = 0.0;      // m, along the sampled polyline
-  double max_speed = 0.0;   // m/s
+  double length = 0.0;      // scene units, along the sampled polyline
+  double max_speed = 0.0;   // scene units per second
   bool degenerate = false;  // the camera never moves: the path is one point
 };
 

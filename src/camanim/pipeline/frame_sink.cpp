@@ -48,7 +48,12 @@ SequenceReport render_sequence(const ShotSession& session, std::span<const int> 
   for (const int frame_number : frames) {
     if (gate && !gate(frame_number)) continue;
     std::unique_ptr<RenderedFrame> rendered = pool.take();
-    session.render(frame_number, *rendered);
+    TileProgress tiles;
+    if (progress)
+      tiles = [progress, index = report.frames_rendered, frame_number](int done, int total) {
+        progress->frame_progress(index, frame_number, done, total);
+      };
+    session.render(frame_number, *rendered, tiles);
     const FramePtr frame = pool.share(std::move(rendered));
     if (frame->stats.nonfinite_samples > 0)
       log << "camanim: warning: frame " << frame->frame << ": " << frame->stats.nonfinite_samples

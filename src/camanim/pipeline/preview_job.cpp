@@ -8,6 +8,7 @@
 
 #include "camanim/base/errors.hpp"
 #include "camanim/overlay/contact_sheet.hpp"
+#include "camanim/overlay/overview_annotations.hpp"
 #include "camanim/overlay/path_overlay.hpp"
 #include "camanim/overlay/projection.hpp"
 #include "camanim/pipeline/image_sequence_sink.hpp"
@@ -21,6 +22,9 @@ namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Scenes larger than this across are likely not modelled in metres.
+constexpr double kLargeSceneUnits = 300.0;
 
 struct View {
   std::string name;  // file part and caption
@@ -44,26 +48,21 @@ void prepare_output_directory(const fs::path& directory) {
   fs::remove(probe, error);
 }
 
-// Every point an automatic overview must show: the path, the look-at targets,
-// and the scene around them. Scenes often have a ground plane or sky dome far
-// larger than the shot, so the scene counts only within a margin round the
-// path (10% of the path's extent, at least 2 units): the path stays large.
-std::vector<glm::dvec3> framed_points(const CameraPath& path, const PathPlot& plot, const Scene& scene) {
+// Every point an automatic overview must show: the path, the look-at targets
+// and the scene's subject (its bounds, or the bulk of its triangles when a
+// ground plane or sky dome stretches the bounds far beyond it).
+std::vector<glm::dvec3> framed_points(const CameraPath& path, const PathPlot& plot, const Bounds& subject) {
   std::vector<glm::dvec3> points;
   for (const PlotSample& sample : plot.samples) points.push_back(sample.position);
   for (const PathKeyframe& key : path.keyframes)
     if (key.look_at) points.push_back(*key.look_at);
-  if (scene.world_bounds.empty()) return points;
-  Bounds around;
-  for (const glm::dvec3& p : points) around.extend(p);
-  const double margin = std::max(2.0, 0.1 * glm::length(around.upper - around.lower));
-  Bounds nearby{glm::max(scene.world_bounds.lower, around.lower - margin), glm::min(scene.world_bounds.upper, around.upper + margin)};
-  if (!nearby.empty() && nearby.lower.y <= nearby.upper.y && nearby.lower.z <= nearby.upper.z)
-    for (const glm::dvec3& corner : box_corners(nearby)) points.push_back(corner);
+  if (!subject.empty())
+    for (const glm::dvec3& corner : box_corners(subject)) points.push_back(corner);
   return points;
 }
 
-std::vector<View> choose_views(const PreviewJob& job, const Scene& scene, const std::vector<glm::dvec3>& framed) {
+std::vector<View> choose_views(const PreviewJob& job, const Scene& scene, const std::vector<glm::dvec3>& framed,
+                               const PathPlot& plot, const OverviewOverlayOptions& overlay) {
   if (job.scene_camera) {
     const int index = *job.scene_camera;
     if (index < 0 || index >= static_cast<int>(scene.cameras.size()))
@@ -74,8 +73,11 @@ std::vector<View> choose_views(const PreviewJob& job, const Scene& scene, const 
   if (job.from_look_at)
     return {{"camera", look_at_camera(job.from_look_at->first, job.from_look_at->second, job.vfov_degrees, job.width, job.height)}};
   std::vector<View> views;
-  for (const OverviewView view : job.views)
-    views.push_back({std::string(to_string(view)), frame_overview(view, framed, job.width, job.height)});
+  for (const OverviewView view : job.views) {
+    const Projection projection = view == OverviewView::three_quarter ? Projection::perspective : Projection::orthographic;
+    const FrameMargins margins = overview_margins(job.width, job.height, projection, plot, overlay);
+    views.push_back({std::string(to_string(view)), frame_overview(view, framed, job.width, job.height, margins)});
+  }
   return views;
 }
 
@@ -119,7 +121,7 @@ std::vector<fs::path> preview_outputs(const PreviewJob& job, const std::vector<i
   return files;
 }
 
-PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log) {
+PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log, bool log_is_terminal) {
   const auto start = Clock::now();
   PreviewReport report;
 
@@ -137,7 +139,7 @@ PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log) {
   ImageSequenceSink review_frames(
       {.pattern = review_frame_pattern(job).string(), .overwrite = true, .overlay_path = true});
 
-  SceneLibrary library;
+  SceneLibrary library(log_is_terminal);
   const ShotSession session(std::move(plan), library, log);
   const CameraPath& path = session.plan().path();
   const Shot& shot = session.plan().shot();
@@ -145,17 +147,13 @@ PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log) {
   const PathPlot plot = plot_path(path, shot);
   if (plot.degenerate)
     warn(report, log, located_message(path.source, "", "the camera never moves (the path has zero length): it is drawn as one point"));
-  const std::vector<glm::dvec3> framed = framed_points(path, plot, scene);
-  const std::vector<View> views = choose_views(job, scene, framed);
-  prepare_output_directory(job.output_dir);
-
-  const OutputSettings& output = session.plan().spec().output;
-  const std::string settings_text = "camanim preview " + session.settings_text();
-  auto write = [&](const fs::path& file, const FrameBuffer& image, const Canvas& overlay, const FrameMetadata& metadata) {
-    write_frame(file, image, output, metadata, &overlay);
-    report.files.push_back(file);
-    log << "camanim: wrote " << file.string() << '\n';
-  };
+  const Bounds subject = subject_bounds(scene);
+  report.subject = subject;
+  const std::vector<glm::dvec3> framed = framed_points(path, plot, subject);
+  if (!job.units && !subject.empty() && glm::length(subject.upper - subject.lower) > kLargeSceneUnits)
+    warn(report, log, located_message(scene.source, "", "the scene is " + format_fixed(glm::length(subject.upper - subject.lower), 0) +
+                                                            " units across, shown as metres (glTF's unit); if it is modelled "
+                                                            "in millimetres or inches, pass --units mm or --units in"));
 
   // Overviews: render the view, decide visibility by rays from it, draw, write.
   Bounds extent;
@@ -164,24 +162,44 @@ PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log) {
   overlay_options.colour_by = job.colour_by;
   overlay_options.frustum_every = job.frustum_every;
   overlay_options.frustum_depth = 0.03 * glm::length(extent.upper - extent.lower);
-  const std::vector<std::string> shot_caption =
-      describe_shot(job.shot.scene_file.filename().string(), job.shot.path_file.filename().string(), shot, plot);
+  overlay_options.unit = job.units.value_or(kMetres);
+  const std::vector<std::string> shot_caption = describe_shot(job.shot.scene_file.filename().string(),
+                                                              job.shot.path_file.filename().string(), shot, plot, overlay_options.unit);
+  overlay_options.caption = shot_caption;
+  overlay_options.caption.insert(overlay_options.caption.begin() + 2, "three_quarter view");  // the widest: every view gets the same margins
+  const std::vector<View> views = choose_views(job, scene, framed, plot, overlay_options);
+  prepare_output_directory(job.output_dir);
+
+  const OutputSettings& output = session.plan().spec().output;
+  const std::string settings_text = "camanim preview " + session.settings_text();
+  if (job.verbose) log << "camanim: settings " << settings_text << '\n';
+  auto write = [&](const fs::path& file, const FrameBuffer& image, const Canvas& overlay, const FrameMetadata& metadata) {
+    write_frame(file, image, output, metadata, &overlay);
+    report.files.push_back(file);
+    log << "camanim: wrote " << file.string() << '\n';
+  };
+
   for (const View& view : views) {
     const FrameBuffer image = session.render_view(view.camera, 0);
     std::size_t inside = 0;
     for (const PlotSample& sample : plot.samples) inside += in_view(view.camera, sample.position) ? 1 : 0;
     if (inside == 0) warn(report, log, "overview_" + view.name + ": the path is entirely outside the view");
-    overlay_options.caption = shot_caption;
-    overlay_options.caption.front() += "  |  " + view.name + " view";
+    overlay_options.caption[2] = view.name + " view";
+    OverlayLayout layout;
     const Canvas overlay = draw_overview_overlay(view.camera, path, shot, plot,
-                                                 path_visibility(session.render_scene().tracer(), view.camera, plot), overlay_options);
+                                                 path_visibility(session.render_scene().tracer(), view.camera, plot), overlay_options,
+                                                 &layout);
+    report.layouts.push_back(std::move(layout));
+    report.cameras.push_back(view.camera);
     write(job.output_dir / ("overview_" + view.name + ".png"), image, overlay,
           view_metadata(view.camera, settings_text + " view=" + view.name));
   }
 
   // Review frames at the path's resolution, each from its own camera, lens included.
   FrameSink* const sinks[] = {&review_frames};
-  render_sequence(session, frames, sinks, nullptr, log);
+  ProgressReporter progress(static_cast<int>(frames.size()), log, log_is_terminal, {}, job.verbose);
+  render_sequence(session, frames, sinks, &progress, log);
+  progress.clear_line();
   for (const int frame : frames) {
     report.files.push_back(review_frames.file_of(frame));
     log << "camanim: wrote " << review_frames.file_of(frame).string() << '\n';
@@ -189,19 +207,28 @@ PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log) {
 
   // Contact sheet of every Nth frame.
   if (job.contact_sheet) {
+    std::vector<std::string> sheet_caption{shot_caption[0] + "  |  " + shot_caption[1], ""};
+    for (std::size_t i = 2; i < shot_caption.size(); ++i) sheet_caption[1] += (i > 2 ? "  |  " : "") + shot_caption[i];
     ContactSheetLayout layout;
     layout.columns = job.sheet_columns;
     layout.tile_width = job.thumbnail_width;
     layout.tile_height = std::max(1, static_cast<int>(std::lround(job.thumbnail_width * static_cast<double>(path.height) / path.width)));
     layout.font_size = std::max(12, job.thumbnail_width / 22);
+    const std::vector<int> sheet_frames = contact_sheet_frames(shot.frame_count(), job.sheet_every);
+    std::size_t thumbnails = 0;
     auto thumbnail = [&](int frame) {
+      if (log_is_terminal)
+        log << "\rcontact sheet: thumbnail " << ++thumbnails << "/" << sheet_frames.size() << std::flush;
       return session.render_view(session.plan().camera(frame, layout.tile_width, layout.tile_height), frame);
     };
-    const ContactSheet sheet = build_contact_sheet(contact_sheet_frames(shot.frame_count(), job.sheet_every), thumbnail,
-                                                   [&](int frame) { return frame / shot.fps(); }, layout, shot_caption);
+    const ContactSheet sheet = build_contact_sheet(sheet_frames, thumbnail,
+                                                   [&](int frame) { return frame / shot.fps(); }, layout, sheet_caption);
+    if (log_is_terminal) log << '\r' << std::string(40, ' ') << '\r';
     write(job.output_dir / "contact_sheet.png", sheet.image, sheet.labels, view_metadata(FrameCamera{}, settings_text));
   }
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  log << "camanim: preview: " << report.files.size() << (report.files.size() == 1 ? " file" : " files") << " written to "
+      << job.output_dir.string() << " in " << ProgressReporter::format_duration(report.seconds) << '\n';
   return report;
 }
 

@@ -12,6 +12,8 @@
 
 #include <glm/glm.hpp>
 
+#include "camanim/overlay/display_units.hpp"
+#include "camanim/overlay/label_layout.hpp"
 #include "camanim/overlay/overview.hpp"
 #include "camanim/overlay/path_plot.hpp"
 #include "camanim/pipeline/shot_spec.hpp"
@@ -36,11 +38,17 @@ struct PreviewJob {
   int sheet_columns = 6;
   int thumbnail_width = 320;
   bool overwrite = false;
+  bool verbose = false;  // log the settings and each review frame's time
+  std::optional<LengthUnit> units;  // --units: the scene's length unit; unset = metres, glTF's (with a hint on large scenes)
 };
 
 struct PreviewReport {
   std::vector<std::filesystem::path> files;  // written, in order
   std::vector<std::string> warnings;         // also printed to the log
+  // Per overview, in order: its camera and where its labels went (for checks).
+  std::vector<FrameCamera> cameras;
+  std::vector<OverlayLayout> layouts;
+  Bounds subject;  // the part of the scene the automatic views frame (subject_bounds)
   double seconds = 0.0;
 };
 
@@ -50,7 +58,8 @@ std::vector<std::filesystem::path> preview_outputs(const PreviewJob& job, const 
 
 // Runs the job. Bad inputs (files, options, existing outputs without
 // overwrite) throw InputError before anything is rendered; an output that
-// cannot be written throws OutputError. Warnings and progress go to `log`.
-PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log);
+// cannot be written throws OutputError. Warnings, progress and a summary go
+// to `log`; on a terminal (`log_is_terminal`) progress rewrites one line.
+PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log, bool log_is_terminal = false);
 
 }  // namespace camanim

@@ -4,6 +4,7 @@
 #include "camanim/pipeline/render_job.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -153,7 +154,7 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
     report.total_seconds = seconds_since(start);
     return report;
   }
-  SceneLibrary library;
+  SceneLibrary library(log_is_terminal);
   const ShotSession session(std::move(plan), library, log);
   report.load_seconds = session.scene().load_seconds;
   report.build_seconds = session.scene().build_seconds;
@@ -162,11 +163,16 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   std::optional<ClaimGate> gate;
   if (job.claim) gate.emplace(job.claim_timeout_seconds, images, fingerprints, report, log);
 
-  ProgressReporter progress(static_cast<int>(pending.size()), log, log_is_terminal);
+  if (job.verbose)
+    log << "camanim: settings " << session.settings_text(images.extra_settings()) << "\ncamanim: scene loaded in "
+        << format_double(std::round(report.load_seconds * 1000) / 1000) << " s, built in "
+        << format_double(std::round(report.build_seconds * 1000) / 1000) << " s; rendering " << pending.size() << " of "
+        << frames.size() << " frames to " << job.output.pattern << '\n';
+  ProgressReporter progress(static_cast<int>(pending.size()), log, log_is_terminal, {}, job.verbose);
   FrameSink* const sinks[] = {&images};
   const SequenceReport rendered =
       render_sequence(session, pending, sinks, &progress, log, gate ? FrameGate(std::ref(*gate)) : FrameGate());
-  if (rendered.frames_rendered > 0) progress.finish();
+  if (rendered.frames_rendered > 0) progress.finish(job.output.pattern);
   if (report.frames_claimed_elsewhere > 0)
     log << "camanim: left " << report.frames_claimed_elsewhere << " frames to the other workers that claimed them\n";
   report.frames_rendered = rendered.frames_rendered;

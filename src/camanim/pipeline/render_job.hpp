@@ -24,6 +24,7 @@ struct RenderJob {
   bool claim = false;
   double claim_timeout_seconds = kDefaultClaimTimeoutSeconds;
   std::optional<VideoOptions> video;         // --video: encode every frame of the list once all are on disk
+  bool verbose = false;                       // log the settings, load and build times, and every frame's time
 };
 
 struct RenderReport {

@@ -14,6 +14,25 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
+// A line on a terminal while something slow runs (large scenes take seconds to
+// load), blanked when it ends, also by an exception: the error that follows
+// stays the only line.
+class StatusLine {
+ public:
+  StatusLine(std::ostream& log, bool terminal, const std::string& text) : log_(log), length_(terminal ? text.size() + 12 : 0) {
+    if (terminal) log_ << "\rcamanim: " << text << " ..." << std::flush;
+  }
+  ~StatusLine() {
+    if (length_ > 0) log_ << '\r' << std::string(length_, ' ') << '\r' << std::flush;
+  }
+  StatusLine(const StatusLine&) = delete;
+  StatusLine& operator=(const StatusLine&) = delete;
+
+ private:
+  std::ostream& log_;
+  std::size_t length_;
+};
+
 }  // namespace
 
 LoadedScene SceneLibrary::get(const ShotSpec& spec, std::ostream& log) {
@@ -28,7 +47,11 @@ LoadedScene SceneLibrary::get(const ShotSpec& spec, std::ostream& log) {
     options.scene_index = spec.scene_index;
     options.lenient = spec.lenient;
     options.allow_outside_uris = spec.allow_outside_uris;
-    SceneEntry entry{std::make_unique<Scene>(load_gltf(spec.scene_file, options))};
+    SceneEntry entry;
+    {
+      const StatusLine status(log, log_is_terminal_, "loading " + spec.scene_file.string());
+      entry.scene = std::make_unique<Scene>(load_gltf(spec.scene_file, options));
+    }
     for (const std::string& warning : entry.scene->warnings) log << "camanim: warning: " << warning << '\n';
     scene = scenes_.emplace(scene_key, std::move(entry)).first;
   }
@@ -49,6 +72,7 @@ LoadedScene SceneLibrary::get(const ShotSpec& spec, std::ostream& log) {
     // The same hash ShotFingerprints computes without loading anything.
     std::string content_hash = shot_content_hash(spec);
     loaded.load_seconds = seconds_since(load_start);
+    const StatusLine status(log, log_is_terminal_, "building the BVH of " + spec.scene_file.string());
     const auto build_start = Clock::now();
     RenderEntry entry{std::make_unique<RenderScene>(*scene->second.scene, lighting, std::move(environment_map)), std::move(content_hash)};
     loaded.build_seconds = seconds_since(build_start);

@@ -27,6 +27,9 @@ struct LoadedScene {
 class SceneLibrary {
  public:
   SceneLibrary() = default;
+  // `log_is_terminal`: while a scene loads and its BVH builds, a line on the
+  // terminal says so (rewritten, then cleared: a load error stays one line).
+  explicit SceneLibrary(bool log_is_terminal) : log_is_terminal_(log_is_terminal) {}
   SceneLibrary(const SceneLibrary&) = delete;
   SceneLibrary& operator=(const SceneLibrary&) = delete;
 
@@ -46,6 +49,7 @@ class SceneLibrary {
     std::unique_ptr<RenderScene> render_scene;
     std::string content_hash;
   };
+  bool log_is_terminal_ = false;
   std::map<std::string, SceneEntry> scenes_;
   // Declared after scenes_, so destroyed first: each RenderScene points into its Scene.
   std::map<std::string, RenderEntry> render_scenes_;

@@ -41,7 +41,7 @@ RenderedFrame ShotSession::render(int frame, std::uint64_t seed) const {
   return result;
 }
 
-void ShotSession::render(int frame, std::uint64_t seed, RenderedFrame& result) const {
+void ShotSession::render(int frame, std::uint64_t seed, RenderedFrame& result, const TileProgress& progress) const {
   result.frame = frame;
   result.stats = {};
   result.batches.clear();
@@ -54,7 +54,7 @@ void ShotSession::render(int frame, std::uint64_t seed, RenderedFrame& result) c
   if (batches <= 1 && plan_.spec().denoise) {
     RenderSettings with_features = settings;
     with_features.aov_depth = with_features.aov_normal = with_features.aov_albedo = with_features.aov_variance = true;
-    FrameBuffer image = render_frame(render_scene(), result.camera, with_features, frame, &result.stats);
+    FrameBuffer image = render_frame(render_scene(), result.camera, with_features, frame, &result.stats, progress);
     result.image = denoise::denoise_buffer(image, result.camera, settings.transparent_background, {});
     if (!settings.aov_depth) result.image.depth.clear();
     if (!settings.aov_normal) result.image.normal.clear();
@@ -63,14 +63,16 @@ void ShotSession::render(int frame, std::uint64_t seed, RenderedFrame& result) c
     return;
   }
   if (batches <= 1) {
-    render_frame(render_scene(), result.camera, settings, frame, result.image, &result.stats);
+    render_frame(render_scene(), result.camera, settings, frame, result.image, &result.stats, progress);
     return;
   }
   settings.spp = settings.samples_per_pixel() / batches;
   for (int k = 0; k < batches; ++k) {
     settings.seed = batch_seed(seed, k);
     FrameStats stats;
-    result.batches.push_back(render_frame(render_scene(), result.camera, settings, frame, &stats));
+    TileProgress batch_progress;
+    if (progress) batch_progress = [&progress, k, batches](int done, int total) { progress(k * total + done, batches * total); };
+    result.batches.push_back(render_frame(render_scene(), result.camera, settings, frame, &stats, batch_progress));
     result.stats.seconds += stats.seconds;
     result.stats.rays += stats.rays;
     result.stats.nonfinite_samples += stats.nonfinite_samples;

@@ -48,8 +48,11 @@ class ShotSession {
   RenderedFrame render(int frame) const { return render(frame, settings_.seed); }
   RenderedFrame render(int frame, std::uint64_t seed) const;
   // The same into `into`, reusing its buffers (render_sequence's recycled frames).
-  void render(int frame, RenderedFrame& into) const { render(frame, settings_.seed, into); }
-  void render(int frame, std::uint64_t seed, RenderedFrame& into) const;
+  // `progress` hears of the tiles as they finish (of all batches together).
+  void render(int frame, RenderedFrame& into, const TileProgress& progress = {}) const {
+    render(frame, settings_.seed, into, progress);
+  }
+  void render(int frame, std::uint64_t seed, RenderedFrame& into, const TileProgress& progress = {}) const;
   // Renders another view (overviews, thumbnails) with the shot's settings; `frame` feeds the random streams.
   FrameBuffer render_view(const FrameCamera& camera, int frame) const;
   // One pixel of `frame`, exactly as render() computes it (batches = 1).

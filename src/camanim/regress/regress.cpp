@@ -258,7 +258,9 @@ RegressRun run_regress(const Manifest& manifest, const RegressOptions& options, 
   if (error) throw OutputError(located_message(work.root.string(), "", "cannot create folder: " + error.message()));
 
   RegressRun run;
-  SceneLibrary library;
+  SceneLibrary library(options.log_is_terminal);
+  int rendering_case = 0;
+  const auto rendering_cases = std::count_if(cases.begin(), cases.end(), [](const Prepared& p) { return p.c->renders(); });
   for (Prepared& p : cases) {
     const RegressCase& c = *p.c;
     CaseContext ctx{c, options, work.root, run};
@@ -270,7 +272,12 @@ RegressRun run_regress(const Manifest& manifest, const RegressOptions& options, 
     ComparisonSink comparison(ctx);
     FrameSink* const sinks[] = {&comparison};
     const std::vector<int>& frames = session.plan().frames();
-    render_sequence(session, frames, sinks, nullptr, log);
+    log << "regress: case " << ++rendering_case << "/" << rendering_cases << " " << c.name << ": " << frames.size()
+        << (frames.size() == 1 ? " frame" : " frames") << '\n' << std::flush;
+    if (options.verbose) log << "regress: " << c.name << ": settings " << session.settings_text() << '\n';
+    ProgressReporter progress(static_cast<int>(frames.size()), log, options.log_is_terminal, {}, options.verbose);
+    render_sequence(session, frames, sinks, options.log_is_terminal || options.verbose ? &progress : nullptr, log);
+    progress.clear_line();
     log << "regress: " << c.name << ": " << frames.size() << " frames in "
         << format_double(std::round(seconds_since(case_start) * 100) / 100) << " s\n";
   }

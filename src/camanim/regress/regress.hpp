@@ -21,6 +21,8 @@ struct RegressOptions {
   std::filesystem::path report_dir;    // empty: no HTML report, new frames go to a temporary folder
   std::filesystem::path junit_file;    // empty: no JUnit XML
   std::vector<std::string> cases;      // run only these case names (empty: all)
+  bool log_is_terminal = false;        // progress within each case rewrites one line
+  bool verbose = false;                // each frame's time and each case's settings
 };
 
 enum class OutcomeStatus { pass, warn, fail, missing, created, updated };

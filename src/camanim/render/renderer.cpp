@@ -175,14 +175,14 @@ void store(FrameBuffer& buffer, int x, int y, const glm::vec4& rgba) {
 }  // namespace
 
 FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
-                         int frame, FrameStats* stats) {
+                         int frame, FrameStats* stats, const TileProgress& progress) {
   FrameBuffer buffer;
-  render_frame(scene, camera, settings, frame, buffer, stats);
+  render_frame(scene, camera, settings, frame, buffer, stats, progress);
   return buffer;
 }
 
 void render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame,
-                  FrameBuffer& buffer, FrameStats* stats) {
+                  FrameBuffer& buffer, FrameStats* stats, const TileProgress& progress) {
   // Callers validate cameras with their file names; this keeps Embree's ray assertions unreachable.
   if (!is_renderable(camera))
     throw InputError("frame " + std::to_string(frame) + ": the camera is too far out or degenerate to render");
@@ -209,6 +209,7 @@ void render_frame(const RenderScene& scene, const FrameCamera& camera, const Ren
   const int tiles_y = (camera.height + kTileSize - 1) / kTileSize;
   std::atomic<std::uint64_t> total_rays{0};
   std::atomic<std::uint64_t> total_nonfinite{0};
+  std::atomic<int> tiles_done{0};
   const bool any_aov = settings.aov_depth || settings.aov_normal || settings.aov_albedo;
   const bool adaptive = settings.adaptive_sampling();
   if (adaptive) {
@@ -260,6 +261,7 @@ void render_frame(const RenderScene& scene, const FrameCamera& camera, const Ren
           for (int x = tx; x < x_end; ++x) write_aovs(kernel, x, y, buffer, rays);
       total_rays += rays;
       total_nonfinite += nonfinite;
+      if (progress) progress(++tiles_done, tiles_x * tiles_y);
     }
   });
 

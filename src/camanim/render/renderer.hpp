@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "camanim/camera/frame_camera.hpp"
@@ -46,14 +47,18 @@ struct FrameStats {
   std::uint64_t nonfinite_samples = 0;  // NaN or infinite samples, zeroed
 };
 
+// Told as tiles finish: tiles done so far and the frame's total. Called from
+// the worker threads, so it must be thread-safe and cheap; never changes pixels.
+using TileProgress = std::function<void(int done, int total)>;
+
 // Renders one frame at the camera's resolution; `frame` feeds the random streams.
 FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
-                         int frame, FrameStats* stats = nullptr);
+                         int frame, FrameStats* stats = nullptr, const TileProgress& progress = {});
 // The same into `buffer`, reusing its memory: a sequence that renders into the
 // same buffers allocates nothing and faults no pages in per frame. Every pixel of
 // rgba and of each AOV the settings ask for is overwritten, the others are cleared.
 void render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame,
-                  FrameBuffer& buffer, FrameStats* stats = nullptr);
+                  FrameBuffer& buffer, FrameStats* stats = nullptr, const TileProgress& progress = {});
 
 // Re-renders a single pixel exactly as render_frame() computes it (for debugging).
 glm::vec4 render_pixel(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
