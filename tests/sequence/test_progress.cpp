@@ -101,3 +101,45 @@ TEST_CASE("progress: the default clock is a real one", "[unit][progress]") {
   progress.frame_done(0, 0, 0.0, 0.0);
   CHECK_THAT(out.str(), Catch::StartsWith("frame 1/1 (frame 0000)  0.0 Mrays/s  elapsed 0:00"));
 }
+
+TEST_CASE("progress: within a frame a terminal shows the tiles done and the time left", "[unit][progress]") {
+  FakeClock time;
+  std::ostringstream out;
+  ProgressReporter progress(3, out, true, time.clock());
+  time.now += 10.0;
+  progress.frame_progress(0, 7, 50, 200);  // a quarter in 10 s: 30 s left in this frame, 2 x 40 s after it
+  CHECK(out.str() == "\rframe 1/3 (frame 0007)  25% of the frame (50/200 tiles)  frame left 0:30  left 1:50");
+  out.str("");
+  time.now += 0.1;
+  progress.frame_progress(0, 7, 60, 200);  // within 0.25 s of the last line: not printed
+  CHECK(out.str().empty());
+  time.now += 30.0;
+  progress.frame_done(0, 7, 40.0, 4e7);
+  out.str("");
+  time.now += 20.0;
+  progress.frame_progress(1, 8, 100, 200);  // half of frame 2 in 20 s; frame 3 takes the mean so far (40 s)
+  CHECK_THAT(out.str(), Catch::StartsWith("\rframe 2/3 (frame 0008)  50% of the frame (100/200 tiles)  frame left 0:20  left 1:00"));
+}
+
+TEST_CASE("progress: a log (not a terminal) gets no partial lines; verbose keeps every frame with its time", "[unit][progress]") {
+  FakeClock time;
+  std::ostringstream log;
+  ProgressReporter plain(2, log, false, time.clock());
+  plain.frame_progress(0, 0, 10, 20);
+  CHECK(log.str().empty());
+
+  std::ostringstream terminal;
+  ProgressReporter verbose(2, terminal, true, time.clock(), true);
+  time.now += 2.0;
+  verbose.frame_progress(0, 0, 10, 20);
+  time.now += 2.0;
+  verbose.frame_done(0, 0, 4.0, 4e6);
+  time.now += 3.0;
+  verbose.frame_done(1, 1, 3.0, 3e6);
+  verbose.finish("out/frame_####.png");
+  const std::string text = terminal.str();
+  // The partial line is blanked and replaced by kept lines with each frame's time, then the summary with the destination.
+  CHECK_THAT(text, Catch::Contains("frame 1/2 (frame 0000)  1.0 Mrays/s  elapsed 0:04  left 0:04  took 4.00 s\n"));
+  CHECK_THAT(text, Catch::Contains("frame 2/2 (frame 0001)  1.0 Mrays/s  elapsed 0:07  left 0:00  took 3.00 s\n"));
+  CHECK_THAT(text, Catch::EndsWith("\n2 frames in 0:07 (3.50 s/frame, 1.0 Mrays/s), written to out/frame_####.png\n"));
+}
