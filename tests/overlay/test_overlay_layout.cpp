@@ -153,3 +153,28 @@ TEST_CASE("overlay layout: render --overlay path at 480x270 keeps key labels apa
   }
   CHECK(checked > 0);  // some frames see two keys or more
 }
+
+TEST_CASE("overlay layout: flagged frame ranges are drawn red along the path, with a legend entry", "[unit][overlay-layout]") {
+  const Flythrough shot;
+  const FrameCamera camera = frame_overview(OverviewView::top, shot.points(), 320, 180);
+  const auto red_pixels = [&](const Canvas& canvas) {
+    int count = 0;
+    for (int y = 0; y < canvas.height; ++y)
+      for (int x = 0; x < canvas.width; ++x) {
+        const glm::vec4 c = canvas.at(x, y);
+        count += c.a > 0.5f && c.r > 0.8f * c.a && c.g < 0.2f * c.a && c.b < 0.2f * c.a ? 1 : 0;
+      }
+    return count;
+  };
+  OverviewOverlayOptions options;
+  options.colour_by = ColourBy::time;  // the time scale starts blue: red comes from the flags alone
+  options.frustum_every = 0;
+  OverlayLayout plain_layout, flagged_layout;
+  const Canvas plain = draw_overview_overlay(camera, shot.path, shot.shot, shot.plot, {}, options, &plain_layout);
+  options.flagged = {{0, 48}};
+  const Canvas flagged = draw_overview_overlay(camera, shot.path, shot.shot, shot.plot, {}, options, &flagged_layout);
+  CHECK(red_pixels(flagged) > red_pixels(plain) + 20);
+  // The legend (the first obstacle reserved) is taller by its "flagged" row.
+  const auto height = [](const TextBox& box) { return box.corner1.y - box.corner0.y; };
+  CHECK(height(flagged_layout.obstacles.front()) > height(plain_layout.obstacles.front()));
+}
