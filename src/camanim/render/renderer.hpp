@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -48,17 +49,23 @@ struct FrameStats {
   std::uint64_t nonfinite_samples = 0;  // NaN or infinite samples, zeroed
 };
 
+// Told as tiles finish: tiles done so far and the frame's total. Called from
+// the worker threads, so it must be thread-safe and cheap; never changes pixels.
+using TileProgress = std::function<void(int done, int total)>;
+
 // Renders one frame at the camera's resolution; `frame` feeds the random streams.
 // `motion`, when given, is the camera over the frame's shutter window (motion
 // blur): each camera sample takes its own time in it; `camera` is the frame's
 // own camera at the frame's time (AOV depth and normals are taken through it).
 FrameBuffer render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings,
-                         int frame, FrameStats* stats = nullptr, const CameraMotion* motion = nullptr);
+                         int frame, FrameStats* stats = nullptr, const CameraMotion* motion = nullptr,
+                         const TileProgress& progress = {});
 // The same into `buffer`, reusing its memory: a sequence that renders into the
 // same buffers allocates nothing and faults no pages in per frame. Every pixel of
 // rgba and of each AOV the settings ask for is overwritten, the others are cleared.
 void render_frame(const RenderScene& scene, const FrameCamera& camera, const RenderSettings& settings, int frame,
-                  FrameBuffer& buffer, FrameStats* stats = nullptr, const CameraMotion* motion = nullptr);
+                  FrameBuffer& buffer, FrameStats* stats = nullptr, const CameraMotion* motion = nullptr,
+                  const TileProgress& progress = {});
 
 // The depth along the view axis of the first surface on the ray through the
 // image centre, from the pinhole (focus "auto": one ray per frame, so the same
