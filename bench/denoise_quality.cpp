@@ -6,6 +6,11 @@
 //     mean |frame t - frame t+1 reprojected into t| over the pixels that pass the
 //     reprojection tests, with depth, normals and albedo from --features (default:
 //     the sequence itself, which then needs the denoise AOVs)
+//   denoise_quality split FRAME.exr
+//     the specular share of the colour and the largest |diffuse + specular - colour|
+//     of a frame rendered with the diffuse / specular AOVs
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -69,6 +74,20 @@ double flicker(const std::string& pattern, const std::string& features_pattern, 
   return count > 0 ? total / static_cast<double>(count) : 0.0;
 }
 
+void print_split(const std::string& file) {
+  const FrameBuffer buffer = denoise::read_stored_frame(file).buffer;
+  if (buffer.specular.empty() || buffer.diffuse.empty()) throw std::runtime_error(file + ": no diffuse / specular channels");
+  double colour = 0.0, specular = 0.0, worst = 0.0;
+  for (std::size_t p = 0; p < buffer.rgba.size() / 4; ++p)
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double rgb = buffer.rgba[4 * p + c];
+      colour += rgb;
+      specular += buffer.specular[3 * p + c];
+      worst = std::max(worst, std::abs(buffer.diffuse[3 * p + c] + buffer.specular[3 * p + c] - rgb) / std::max(1.0, std::abs(rgb)));
+    }
+  std::printf("split %s specular_share %.4f max_sum_error %.3g\n", file.c_str(), colour > 0.0 ? specular / colour : 0.0, worst);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -86,12 +105,17 @@ int main(int argc, char** argv) {
   flicker_cmd->add_option("FIRST", first)->required();
   flicker_cmd->add_option("LAST", last)->required();
   flicker_cmd->add_option("--features", features);
+  std::string split_file;
+  CLI::App* split_cmd = app.add_subcommand("split", "specular share and diffuse + specular - colour of one frame");
+  split_cmd->add_option("FRAME", split_file)->required();
   CLI11_PARSE(app, argc, argv);
   try {
     if (*error) {
       const LinearImage ref = read_linear_image(reference);
       for (const std::string& image : images)
         std::printf("relmse %s %.6g\n", image.c_str(), relative_mse(ref, read_linear_image(image)));
+    } else if (*split_cmd) {
+      print_split(split_file);
     } else {
       std::printf("flicker %s %.6g\n", pattern.c_str(), flicker(pattern, features.empty() ? pattern : features, first, last));
     }

@@ -16,6 +16,7 @@ namespace {
 struct DenoiseOptions {
   DenoiseJob job;
   std::string tone_map = std::string(to_string(ToneMap::aces));
+  std::string filter = std::string(to_string(denoise::SpatialFilter::nfor));
 };
 
 }  // namespace
@@ -34,6 +35,15 @@ void add_denoise_command(CLI::App& app, CommandAction& action) {
                       "Reuse up to N frames on each side, reprojected through depth and the stored poses (0 = spatial only)")
       ->check(CLI::Range(0, 16))
       ->capture_default_str();
+  command->add_option("--filter", o->filter, "Spatial filter: " + names(denoise::kSpatialFilters))
+      ->check(CLI::IsMember(name_list(denoise::kSpatialFilters)))
+      ->capture_default_str();
+  command->add_option("--nfor-radius", settings.nfor.radius, "NFOR: window radius in pixels (the window is 2 r + 1 wide)")
+      ->check(CLI::Range(1, 32))
+      ->capture_default_str();
+  command->add_option("--nfor-bandwidth", settings.nfor.bandwidth, "NFOR: colour weight bandwidth k (larger = smoother)")
+      ->check(CLI::Range(0.05, 16.0))
+      ->capture_default_str();
   command->add_option("--iterations", settings.spatial.iterations, "À-trous iterations (0 = no spatial filter)")
       ->check(CLI::Range(0, 8))
       ->capture_default_str();
@@ -47,6 +57,11 @@ void add_denoise_command(CLI::App& app, CommandAction& action) {
       ->capture_default_str();
   command->add_option("--max-view-angle", settings.temporal.max_view_angle_degrees,
                       "Temporal: degrees the view direction of a point may change for its light to be reused")
+      ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
+  command->add_option("--specular-view-angle", settings.specular_view_angle_degrees,
+                      "Temporal, with the diffuse/specular AOVs: degrees the view may turn for specular light to be reused "
+                      "(0 = never; diffuse light is reused at any angle)")
       ->check(CLI::Range(0.0, 180.0))
       ->capture_default_str();
   command->add_option("--consistency-sigma", settings.temporal.consistency_sigma,
@@ -67,6 +82,7 @@ void add_denoise_command(CLI::App& app, CommandAction& action) {
   command->callback([o, &action] {
     action = [o] {
       o->job.output.tone_map = *parse_tone_map(o->tone_map);
+      o->job.settings.filter = *denoise::parse_spatial_filter(o->filter);
       run_denoise_job(o->job, std::cerr, isatty(STDERR_FILENO) != 0);
       return static_cast<int>(ExitCode::ok);
     };

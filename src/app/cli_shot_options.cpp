@@ -48,11 +48,14 @@ void apply_shot_options(ShotOptions& o) {
     else if (aov == "normal") shot.settings.aov_normal = true;
     else if (aov == "albedo") shot.settings.aov_albedo = true;
     else if (aov == "variance") shot.settings.aov_variance = true;
+    else if (aov == "diffuse" || aov == "specular") shot.settings.aov_specular = true;
     else if (aov == "denoise")
-      shot.settings.aov_depth = shot.settings.aov_normal = shot.settings.aov_albedo = shot.settings.aov_variance = true;
+      shot.settings.aov_depth = shot.settings.aov_normal = shot.settings.aov_albedo = shot.settings.aov_variance =
+          shot.settings.aov_specular = true;
     else if (aov == "alpha") shot.output.write_alpha = true;
     else if (!aov.empty())
-      throw InputError(located_message("", "--aov", "unknown '" + aov + "' (expected depth, normal, albedo, variance, denoise, alpha)"));
+      throw InputError(located_message(
+          "", "--aov", "unknown '" + aov + "' (expected depth, normal, albedo, variance, diffuse, specular, denoise, alpha)"));
   }
   EnvironmentSettings& environment = shot.settings.lighting.environment;
   environment = environment_from_text(o.environment, environment);
@@ -119,7 +122,7 @@ void add_shot_options(CLI::App* command, ShotOptions& options) {
       ->check(CLI::Range(0, 4096))
       ->capture_default_str();
   command->add_option("--seed", shot.settings.seed, "Random seed")->capture_default_str();
-  command->add_option("--aov", o->aovs, "Extra outputs: depth,normal,albedo,variance,alpha, or denoise for the first four (EXR channels, or .<aov>.exr files)");
+  command->add_option("--aov", o->aovs, "Extra outputs: depth,normal,albedo,variance,diffuse/specular (both, with their half-sample means),alpha, or denoise for all but alpha (EXR channels, or .<aov>.exr files)");
   command->add_flag("--denoise", shot.denoise,
                     "Denoise each frame spatially before writing it (feature-guided à-trous, docs/denoise.md); "
                     "for reuse along the path render EXR with --aov denoise and run camanim denoise --temporal");

@@ -1,1 +1,1 @@
-target_sources(camanim_tests PRIVATE test_denoise.cpp test_denoise_job.cpp)
+target_sources(camanim_tests PRIVATE test_denoise.cpp test_denoise_job.cpp test_split_nfor.cpp)

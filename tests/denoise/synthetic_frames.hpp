@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "camanim/camera/frame_camera.hpp"
 #include "camanim/denoise/feature_frame.hpp"
@@ -54,6 +55,32 @@ inline denoise::FeatureFrame synthetic_frame(int width, int height, glm::dvec3 p
       frame.irradiance[p] = glm::vec3(truth + noise * static_cast<float>(rng.gaussian()));
     }
   return frame;
+}
+
+// Mean |filtered - truth| of the red channel over the pixels next to a depth
+// edge (the board's silhouette), and how many such pixels there are.
+struct EdgeError {
+  double mean = 0.0;
+  int pixels = 0;
+};
+inline EdgeError depth_edge_error(const denoise::FeatureFrame& truth, const std::vector<glm::vec3>& filtered) {
+  EdgeError result;
+  double sum = 0.0;
+  for (int y = 0; y < truth.height; ++y)
+    for (int x = 1; x + 1 < truth.width; ++x) {
+      const auto p = static_cast<std::size_t>(y * truth.width + x);
+      if (std::abs(truth.depth[p] - truth.depth[p - 1]) <= 1.0f && std::abs(truth.depth[p] - truth.depth[p + 1]) <= 1.0f) continue;
+      sum += std::abs(filtered[p].x - truth.irradiance[p].x);
+      ++result.pixels;
+    }
+  result.mean = result.pixels > 0 ? sum / result.pixels : 0.0;
+  return result;
+}
+
+inline double mean_squared_error(const std::vector<glm::vec3>& values, const std::vector<glm::vec3>& truth) {
+  double sum = 0.0;
+  for (std::size_t p = 0; p < values.size(); ++p) sum += static_cast<double>(glm::dot(values[p] - truth[p], values[p] - truth[p])) / 3.0;
+  return sum / static_cast<double>(values.size());
 }
 
 }  // namespace camanim::testing

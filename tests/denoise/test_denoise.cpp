@@ -11,37 +11,20 @@ using namespace camanim;
 using namespace camanim::denoise;
 using camanim::testing::synthetic_frame;
 
-namespace {
-
-float mean_squared_error(const std::vector<glm::vec3>& values, const std::vector<glm::vec3>& truth) {
-  double sum = 0.0;
-  for (std::size_t p = 0; p < values.size(); ++p) sum += static_cast<double>(glm::dot(values[p] - truth[p], values[p] - truth[p])) / 3.0;
-  return static_cast<float>(sum / static_cast<double>(values.size()));
-}
-
-}  // namespace
+using camanim::testing::mean_squared_error;
 
 TEST_CASE("denoise: the a-trous filter removes most noise and keeps a depth edge", "[unit][denoise]") {
   const FeatureFrame truth = synthetic_frame(64, 40, {0, 0, 0}, true, 0.0f, 1);
   const FeatureFrame noisy = synthetic_frame(64, 40, {0, 0, 0}, true, 0.2f, 1);
   const std::vector<glm::vec3> filtered = filter_spatial(noisy, {});
-  const float before = mean_squared_error(noisy.irradiance, truth.irradiance);
-  const float after = mean_squared_error(filtered, truth.irradiance);
-  CHECK(before > 0.03f);
-  CHECK(after < 0.2f * before);
+  const double before = mean_squared_error(noisy.irradiance, truth.irradiance);
+  const double after = mean_squared_error(filtered, truth.irradiance);
+  CHECK(before > 0.03);
+  CHECK(after < 0.2 * before);
   // Wall pixels next to the board (irradiance 2 against about 0.5) must not take its light.
-  double edge_error = 0.0;
-  int edge_pixels = 0;
-  for (int y = 0; y < truth.height; ++y)
-    for (int x = 1; x + 1 < truth.width; ++x) {
-      const auto p = static_cast<std::size_t>(y * truth.width + x);
-      const bool edge = std::abs(truth.depth[p] - truth.depth[p - 1]) > 1.0f || std::abs(truth.depth[p] - truth.depth[p + 1]) > 1.0f;
-      if (!edge) continue;
-      edge_error += std::abs(filtered[p].x - truth.irradiance[p].x);
-      ++edge_pixels;
-    }
-  REQUIRE(edge_pixels > 40);
-  CHECK(edge_error / edge_pixels < 0.08);
+  const testing::EdgeError edge = testing::depth_edge_error(truth, filtered);
+  REQUIRE(edge.pixels > 40);
+  CHECK(edge.mean < 0.08);
 }
 
 TEST_CASE("denoise: zero iterations leave the frame as it is", "[unit][denoise]") {

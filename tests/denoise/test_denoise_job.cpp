@@ -16,7 +16,8 @@ using Catch::Contains;
 namespace {
 
 // A synthetic frame as `render --aov denoise` would write it.
-void write_synthetic_frame(const std::filesystem::path& file, int frame, bool with_albedo = true) {
+// With `split`, the colour is all diffuse and its halves differ by the frame's own noise.
+void write_synthetic_frame(const std::filesystem::path& file, int frame, bool with_albedo = true, bool split = false) {
   const glm::dvec3 position{0.05 * frame, 0.0, 0.0};
   const denoise::FeatureFrame features = testing::synthetic_frame(24, 16, position, true, 0.1f, 100 + static_cast<std::uint64_t>(frame));
   FrameBuffer buffer;
@@ -29,6 +30,13 @@ void write_synthetic_frame(const std::filesystem::path& file, int frame, bool wi
     buffer.normal.insert(buffer.normal.end(), {0.0f, 0.0f, 1.0f});
     if (with_albedo) buffer.albedo.insert(buffer.albedo.end(), {features.albedo[p].x, features.albedo[p].y, features.albedo[p].z});
     buffer.variance.push_back(0.01f * denoise::luminance(features.factor[p]) * denoise::luminance(features.factor[p]));
+    if (split) {
+      const glm::vec3 half = colour * (p % 2 == 0 ? 1.1f : 0.9f);
+      buffer.diffuse.insert(buffer.diffuse.end(), {colour.x, colour.y, colour.z});
+      buffer.diffuse_half.insert(buffer.diffuse_half.end(), {half.x, half.y, half.z});
+      buffer.specular.insert(buffer.specular.end(), {0.0f, 0.0f, 0.0f});
+      buffer.specular_half.insert(buffer.specular_half.end(), {0.0f, 0.0f, 0.0f});
+    }
   }
   FrameMetadata metadata;
   metadata.frame = frame;
@@ -101,4 +109,21 @@ TEST_CASE("denoise: a frame without the albedo AOV is refused, naming it", "[ren
   std::ostringstream log;
   CHECK_THROWS_AS(run_denoise_job(job, log, false), InputError);
   CHECK_THROWS_WITH(run_denoise_job(job, log, false), Contains("in_0000.exr: albedo: missing"));
+}
+
+TEST_CASE("denoise: frames with the diffuse / specular AOVs are filtered with NFOR, others with a-trous", "[render][denoise]") {
+  testing::TempFolder folder("denoise-split");
+  write_synthetic_frame(folder / "in_0000.exr", 0, true, true);
+  write_synthetic_frame(folder / "in_0001.exr", 1, true, false);
+  const denoise::StoredFrame stored = denoise::read_stored_frame(folder / "in_0000.exr");
+  CHECK(denoise::has_split_aovs(stored.buffer));
+  DenoiseJob job;
+  job.input_pattern = (folder / "in_####.exr").string();
+  job.output_pattern = (folder / "out_####.exr").string();
+  std::ostringstream log;
+  run_denoise_job(job, log, false);
+  CHECK_THAT(log.str(), Contains("nfor on diffuse + specular"));
+  CHECK_THAT(log.str(), Contains("atrous on the colour"));
+  CHECK_THAT(read_frame_metadata(folder / "out_0000.exr").at("camanim:settings"), Contains("denoise=nfor"));
+  CHECK_THAT(read_frame_metadata(folder / "out_0001.exr").at("camanim:settings"), Contains("denoise=atrous"));
 }

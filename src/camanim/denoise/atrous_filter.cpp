@@ -41,10 +41,16 @@ void for_rows(int height, const Body& body) {
 
 std::vector<glm::vec3> filter_spatial(const FeatureFrame& frame, const SpatialSettings& settings,
                                       std::vector<float>* variance_out) {
+  return filter_spatial(frame, frame.irradiance, frame.variance, settings, variance_out);
+}
+
+std::vector<glm::vec3> filter_spatial(const FeatureFrame& frame, const std::vector<glm::vec3>& values,
+                                      const std::vector<float>& input_variance, const SpatialSettings& settings,
+                                      std::vector<float>* variance_out) {
   const int width = frame.width, height = frame.height;
   const std::size_t pixels = frame.pixels();
-  std::vector<glm::vec3> colour = frame.irradiance, next_colour(pixels);
-  std::vector<float> variance = frame.variance, next_variance(pixels);
+  std::vector<glm::vec3> colour = values, next_colour(pixels);
+  std::vector<float> variance = input_variance, next_variance(pixels);
   std::vector<glm::vec2> gradient(pixels, glm::vec2(0.0f));
   for_rows(height, [&](int y) {
     for (int x = 0; x < width; ++x) {

@@ -36,5 +36,9 @@ struct SpatialSettings {
 // irradiance; `variance_out`, when given, receives the filtered variance.
 std::vector<glm::vec3> filter_spatial(const FeatureFrame& frame, const SpatialSettings& settings,
                                       std::vector<float>* variance_out = nullptr);
+// The same for any per-pixel `values` with the variance of their luminance, guided by `frame`'s features.
+std::vector<glm::vec3> filter_spatial(const FeatureFrame& frame, const std::vector<glm::vec3>& values,
+                                      const std::vector<float>& variance, const SpatialSettings& settings,
+                                      std::vector<float>* variance_out = nullptr);
 
 }  // namespace camanim::denoise

@@ -1,16 +1,23 @@
 #include "camanim/denoise/denoise.hpp"
 
+#include "camanim/base/name_table.hpp"
 #include "camanim/base/text.hpp"
 
 namespace camanim::denoise {
+
+std::string_view to_string(SpatialFilter filter) { return name_in(kSpatialFilters, filter); }
+std::optional<SpatialFilter> parse_spatial_filter(std::string_view name) { return value_in(kSpatialFilters, name); }
 
 std::string describe_denoise_settings(const DenoiseSettings& settings) {
   const SpatialSettings& s = settings.spatial;
   const TemporalSettings& t = settings.temporal;
   KeyValueText text;
-  text.add("denoise", "atrous")
-      .add("firefly_sigma", format_double(settings.firefly_sigma))
-      .add("iterations", std::to_string(s.iterations))
+  text.add("denoise", std::string(to_string(settings.filter))).add("firefly_sigma", format_double(settings.firefly_sigma));
+  if (settings.filter == SpatialFilter::nfor)
+    text.add("nfor_radius", std::to_string(settings.nfor.radius))
+        .add("nfor_patch", std::to_string(settings.nfor.patch_radius))
+        .add("nfor_bandwidth", format_double(settings.nfor.bandwidth));
+  text.add("iterations", std::to_string(s.iterations))
       .add("sigma_luminance", format_double(s.sigma_luminance))
       .add("sigma_normal", format_double(s.sigma_normal))
       .add("sigma_depth", format_double(s.sigma_depth))
@@ -21,9 +28,48 @@ std::string describe_denoise_settings(const DenoiseSettings& settings) {
         .add("min_normal_cosine", format_double(t.min_normal_cosine))
         .add("max_albedo_difference", format_double(t.max_albedo_difference))
         .add("max_view_angle", format_double(t.max_view_angle_degrees))
+        .add("specular_view_angle", format_double(settings.specular_view_angle_degrees))
         .add("consistency_sigma", format_double(t.consistency_sigma));
   return text.str();
 }
+
+namespace {
+
+// `signal` of the centre averaged with the neighbours' (both halves apart, so
+// they stay independent), its variance measured again from the two results.
+HalfSignal accumulate_halves(const FeatureFrame& centre, const HalfSignal& signal,
+                             const std::vector<const FeatureFrame*>& frames, const std::vector<const HalfSignal*>& signals,
+                             const TemporalSettings& settings, std::vector<std::uint8_t>* reused) {
+  HalfSignal result;
+  for (std::vector<glm::vec3> HalfSignal::*half : {&HalfSignal::a, &HalfSignal::b}) {
+    std::vector<Signal> others;
+    for (const HalfSignal* other : signals) others.push_back({&(other->*half), &other->variance});
+    AccumulatedSignal accumulated = accumulate_signal(centre, {&(signal.*half), &signal.variance}, frames, others, settings);
+    result.*half = std::move(accumulated.value);
+    if (reused && half == &HalfSignal::a) *reused = std::move(accumulated.reused);
+  }
+  result.variance = half_variance(centre, result);
+  return result;
+}
+
+std::vector<glm::vec3> filter_signal(const FeatureFrame& frame, const HalfSignal& signal, const DenoiseSettings& settings) {
+  if (settings.filter == SpatialFilter::nfor) return filter_nfor(frame, signal, settings.nfor);
+  std::vector<float> variance = signal.variance;  // of one half; the mean of two has half of it
+  for (float& v : variance) v *= 0.5f;
+  return filter_spatial(frame, signal.mean(), variance, settings.spatial);
+}
+
+double mean_reused(const FeatureFrame& centre, const std::vector<std::uint8_t>& reused) {
+  std::size_t surfaces = 0, total = 0;
+  for (std::size_t p = 0; p < reused.size(); ++p)
+    if (centre.surface(p)) {
+      ++surfaces;
+      total += reused[p];
+    }
+  return surfaces > 0 ? static_cast<double>(total) / static_cast<double>(surfaces) : 0.0;
+}
+
+}  // namespace
 
 DenoisedFrame denoise_frame(const FeatureFrame& centre, const FrameBuffer& original,
                             const std::vector<const FeatureFrame*>& neighbours, const DenoiseSettings& settings) {
@@ -32,19 +78,57 @@ DenoisedFrame denoise_frame(const FeatureFrame& centre, const FrameBuffer& origi
   const FeatureFrame accumulated =
       neighbours.empty() ? centre : accumulate_temporal(centre, neighbours, settings.temporal, &reused);
   result.buffer = remodulate(centre, filter_spatial(accumulated, settings.spatial), original);
-  std::size_t surfaces = 0, total = 0;
-  for (std::size_t p = 0; p < reused.size(); ++p)
-    if (centre.surface(p)) {
-      ++surfaces;
-      total += reused[p];
+  result.mean_frames_reused = mean_reused(centre, reused);
+  return result;
+}
+
+DenoisedFrame denoise_input(const DenoiseInput& centre, const FrameBuffer& original,
+                            const std::vector<DenoiseInput>& neighbours, const DenoiseSettings& settings) {
+  std::vector<const FeatureFrame*> frames;
+  if (!centre.split) {
+    for (const DenoiseInput& neighbour : neighbours) frames.push_back(neighbour.features);
+    return denoise_frame(*centre.features, original, frames, settings);
+  }
+  const FeatureFrame& frame = *centre.features;
+  std::vector<const HalfSignal*> diffuse, specular;
+  for (const DenoiseInput& neighbour : neighbours)
+    if (neighbour.split) {
+      frames.push_back(neighbour.features);
+      diffuse.push_back(&neighbour.split->diffuse);
+      specular.push_back(&neighbour.split->specular);
     }
-  result.mean_frames_reused = surfaces > 0 ? static_cast<double>(total) / static_cast<double>(surfaces) : 0.0;
+  DenoisedFrame result;
+  result.split = true;
+  std::vector<glm::vec3> filtered_diffuse, filtered_specular;
+  if (frames.empty()) {
+    filtered_diffuse = filter_signal(frame, centre.split->diffuse, settings);
+    filtered_specular = filter_signal(frame, centre.split->specular, settings);
+  } else {
+    TemporalSettings any_angle = settings.temporal;  // diffuse light does not depend on the view
+    any_angle.max_view_angle_degrees = 180.0f;
+    std::vector<std::uint8_t> reused;
+    filtered_diffuse =
+        filter_signal(frame, accumulate_halves(frame, centre.split->diffuse, frames, diffuse, any_angle, &reused), settings);
+    TemporalSettings specular_angle = settings.temporal;
+    specular_angle.max_view_angle_degrees = settings.specular_view_angle_degrees;
+    filtered_specular =
+        settings.specular_view_angle_degrees > 0.0f
+            ? filter_signal(frame, accumulate_halves(frame, centre.split->specular, frames, specular, specular_angle, nullptr),
+                            settings)
+            : filter_signal(frame, centre.split->specular, settings);
+    result.mean_frames_reused = mean_reused(frame, reused);
+  }
+  result.buffer = remodulate_split(frame, filtered_diffuse, filtered_specular, original);
   return result;
 }
 
 FrameBuffer denoise_buffer(const FrameBuffer& buffer, const FrameCamera& camera, bool transparent,
                            const DenoiseSettings& settings) {
   FeatureFrame frame = make_feature_frame(buffer, camera, transparent, "render --denoise");
+  if (has_split_aovs(buffer)) {
+    const SplitFrame split = make_split_frame(frame, buffer, settings.firefly_sigma);
+    return denoise_input({&frame, &split}, buffer, {}, settings).buffer;
+  }
   clamp_fireflies(frame, settings.firefly_sigma);
   return remodulate(frame, filter_spatial(frame, settings.spatial), buffer);
 }

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -25,6 +26,9 @@ namespace {
 struct LoadedFrame {
   denoise::StoredFrame stored;
   FeatureFrame features;
+  std::optional<denoise::SplitFrame> split;  // with the diffuse / specular AOVs
+
+  denoise::DenoiseInput input() const { return {&features, split ? &*split : nullptr}; }
 };
 
 std::shared_ptr<const LoadedFrame> load_frame(const fs::path& file, float firefly_sigma) {
@@ -34,6 +38,7 @@ std::shared_ptr<const LoadedFrame> load_frame(const fs::path& file, float firefl
   loaded->features = denoise::make_feature_frame(
       buffer, denoise::camera_from_metadata(loaded->stored.metadata, buffer.width, buffer.height),
       loaded->stored.transparent, file.string());
+  if (denoise::has_split_aovs(buffer)) loaded->split = denoise::make_split_frame(loaded->features, buffer, firefly_sigma);
   denoise::clamp_fireflies(loaded->features, firefly_sigma);
   return loaded;
 }
@@ -100,14 +105,18 @@ DenoiseReport run_denoise_job(const DenoiseJob& job, std::ostream& log, bool log
   if (job.threads > 0)
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     static_cast<std::size_t>(job.threads));
-  const std::string settings_text = denoise::describe_denoise_settings(job.settings);
+  // Frames without the split AOVs are filtered with à-trous whatever --filter says; their header says so.
+  denoise::DenoiseSettings atrous_settings = job.settings;
+  atrous_settings.filter = denoise::SpatialFilter::atrous;
+  const std::string split_text = denoise::describe_denoise_settings(job.settings);
+  const std::string atrous_text = denoise::describe_denoise_settings(atrous_settings);
   std::map<int, std::shared_ptr<const LoadedFrame>> window;  // frame -> loaded, at most 2 radius + 1
   DenoiseReport report;
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t index = 0; index < frames.size(); ++index) {
     const int frame = frames[index];
     std::erase_if(window, [&](const auto& entry) { return entry.first < frame - radius || entry.first > frame + radius; });
-    std::vector<const FeatureFrame*> neighbours;
+    std::vector<denoise::DenoiseInput> neighbours;
     for (int other = frame - radius; other <= frame + radius; ++other) {
       if (other < 0 || (other != frame && !fs::is_regular_file(input_of(other)))) continue;
       auto& slot = window[other];
@@ -118,9 +127,10 @@ DenoiseReport run_denoise_job(const DenoiseJob& job, std::ostream& log, bool log
       if (other == frame) continue;
       if (loaded->stored.buffer.width != centre.stored.buffer.width || loaded->stored.buffer.height != centre.stored.buffer.height)
         throw InputError(located_message(input_of(other).string(), "", "differs in size from " + input_of(frame).string()));
-      neighbours.push_back(&loaded->features);
+      neighbours.push_back(loaded->input());
     }
-    const denoise::DenoisedFrame denoised = denoise::denoise_frame(centre.features, centre.stored.buffer, neighbours, job.settings);
+    const denoise::DenoisedFrame denoised = denoise::denoise_input(centre.input(), centre.stored.buffer, neighbours, job.settings);
+    const std::string& settings_text = denoised.split ? split_text : atrous_text;
     FrameMetadata metadata = centre.stored.metadata;
     Hasher hasher;
     hasher.add(metadata.fingerprint);
@@ -135,8 +145,10 @@ DenoiseReport run_denoise_job(const DenoiseJob& job, std::ostream& log, bool log
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::ostringstream line;
     line << std::fixed << std::setprecision(1) << "denoised " << index + 1 << "/" << frames.size() << " (frame "
-         << frame << ", " << neighbours.size() << " neighbours, " << denoised.mean_frames_reused
-         << " reused per pixel)  elapsed " << elapsed << " s";
+         << frame << ", " << neighbours.size() << " neighbours, " << denoised.mean_frames_reused << " reused per pixel; "
+         << (denoised.split ? std::string(to_string(job.settings.filter)) + " on diffuse + specular"
+                            : std::string("atrous on the colour"))
+         << ")  elapsed " << elapsed << " s";
     log << (log_is_terminal ? "\r" : "") << line.str() << (log_is_terminal && index + 1 < frames.size() ? "" : "\n")
         << std::flush;
   }

@@ -136,8 +136,12 @@ LuminanceMoments neighbourhood_luminance(const FeatureFrame& frame, const std::v
 }
 
 std::size_t clamp_fireflies(FeatureFrame& frame, float k) {
+  return clamp_fireflies(frame, frame.irradiance, frame.variance, k);
+}
+
+std::size_t clamp_fireflies(const FeatureFrame& frame, std::vector<glm::vec3>& values, std::vector<float>& variance, float k) {
   if (!(k > 0.0f)) return 0;
-  const std::vector<glm::vec3> original = frame.irradiance;
+  const std::vector<glm::vec3> original = values;
   std::size_t clamped = 0;
   for (int y = 0; y < frame.height; ++y)
     for (int x = 0; x < frame.width; ++x) {
@@ -149,8 +153,8 @@ std::size_t clamp_fireflies(FeatureFrame& frame, float k) {
       const float l = luminance(original[p]);
       if (!(l > bound) || !(bound > 0.0f)) continue;
       const float scale = bound / l;
-      frame.irradiance[p] = original[p] * scale;
-      frame.variance[p] *= scale * scale;
+      values[p] = original[p] * scale;
+      variance[p] *= scale * scale;
       ++clamped;
     }
   return clamped;
@@ -218,6 +222,10 @@ StoredFrame read_stored_frame(const fs::path& file) {
   copy(buffer.albedo, {"albedo.R", "albedo.G", "albedo.B"});
   copy(buffer.variance, {"variance"});
   copy(buffer.samples, {"samples"});
+  copy(buffer.diffuse, {"diffuse.R", "diffuse.G", "diffuse.B"});
+  copy(buffer.specular, {"specular.R", "specular.G", "specular.B"});
+  copy(buffer.diffuse_half, {"diffuse_half.R", "diffuse_half.G", "diffuse_half.B"});
+  copy(buffer.specular_half, {"specular_half.R", "specular_half.G", "specular_half.B"});
 
   const auto header = read_frame_metadata(file);
   const auto numbers = [&](const char* key, std::size_t count) {

@@ -72,14 +72,15 @@ Reprojected reproject(const FeatureFrame& target, const FeatureFrame& source, co
 namespace {
 
 // Mean and variance of the luminance over each surface pixel's 3x3 surface neighbours (itself included).
-void neighbourhood_statistics(const FeatureFrame& frame, std::vector<float>& mean, std::vector<float>& variance) {
+void neighbourhood_statistics(const FeatureFrame& frame, const std::vector<glm::vec3>& values, std::vector<float>& mean,
+                              std::vector<float>& variance) {
   mean.assign(frame.pixels(), 0.0f);
   variance.assign(frame.pixels(), 0.0f);
   for (int y = 0; y < frame.height; ++y)
     for (int x = 0; x < frame.width; ++x) {
       const auto p = static_cast<std::size_t>(y * frame.width + x);
       if (!frame.surface(p)) continue;
-      const LuminanceMoments around = neighbourhood_luminance(frame, frame.irradiance, x, y, true);
+      const LuminanceMoments around = neighbourhood_luminance(frame, values, x, y, true);
       mean[p] = around.mean;
       variance[p] = around.variance;
     }
@@ -89,16 +90,29 @@ void neighbourhood_statistics(const FeatureFrame& frame, std::vector<float>& mea
 
 FeatureFrame accumulate_temporal(const FeatureFrame& centre, const std::vector<const FeatureFrame*>& neighbours,
                                  const TemporalSettings& settings, std::vector<std::uint8_t>* reused) {
+  std::vector<Signal> signals;
+  for (const FeatureFrame* neighbour : neighbours) signals.push_back({&neighbour->irradiance, &neighbour->variance});
+  AccumulatedSignal accumulated = accumulate_signal(centre, {&centre.irradiance, &centre.variance}, neighbours, signals, settings);
+  FeatureFrame result = centre;
+  result.irradiance = std::move(accumulated.value);
+  result.variance = std::move(accumulated.variance);
+  if (reused) *reused = std::move(accumulated.reused);
+  return result;
+}
+
+AccumulatedSignal accumulate_signal(const FeatureFrame& centre, Signal centre_signal,
+                                    const std::vector<const FeatureFrame*>& neighbours, const std::vector<Signal>& signals,
+                                    const TemporalSettings& settings) {
   const std::size_t pixels = centre.pixels();
   std::vector<float> local_mean, local_variance;
   const bool check = settings.consistency_sigma > 0.0f;
-  if (check) neighbourhood_statistics(centre, local_mean, local_variance);
-  std::vector<glm::vec3> sum = centre.irradiance;
-  std::vector<float> variance_sum = centre.variance;
+  if (check) neighbourhood_statistics(centre, *centre_signal.value, local_mean, local_variance);
+  std::vector<glm::vec3> sum = *centre_signal.value;
+  std::vector<float> variance_sum = *centre_signal.variance;
   std::vector<std::uint8_t> count(pixels, 0);
   // Neighbours are added in the order given, so the sums never depend on threads.
-  for (const FeatureFrame* neighbour : neighbours) {
-    const Reprojected reprojected = reproject(centre, *neighbour, neighbour->irradiance, &neighbour->variance, settings);
+  for (std::size_t i = 0; i < neighbours.size(); ++i) {
+    const Reprojected reprojected = reproject(centre, *neighbours[i], *signals[i].value, signals[i].variance, settings);
     for (std::size_t p = 0; p < pixels; ++p) {
       if (reprojected.valid[p] == 0) continue;
       if (check && std::abs(luminance(reprojected.value[p]) - local_mean[p]) >
@@ -109,13 +123,15 @@ FeatureFrame accumulate_temporal(const FeatureFrame& centre, const std::vector<c
       ++count[p];
     }
   }
-  FeatureFrame result = centre;
+  AccumulatedSignal result;
+  result.value.resize(pixels);
+  result.variance.resize(pixels);
   for (std::size_t p = 0; p < pixels; ++p) {
     const float n = 1.0f + static_cast<float>(count[p]);
-    result.irradiance[p] = sum[p] / n;
+    result.value[p] = sum[p] / n;
     result.variance[p] = variance_sum[p] / (n * n);
   }
-  if (reused) *reused = std::move(count);
+  result.reused = std::move(count);
   return result;
 }
 

@@ -63,4 +63,20 @@ Reprojected reproject(const FeatureFrame& target, const FeatureFrame& source, co
 FeatureFrame accumulate_temporal(const FeatureFrame& centre, const std::vector<const FeatureFrame*>& neighbours,
                                  const TemporalSettings& settings, std::vector<std::uint8_t>* reused = nullptr);
 
+// One per-pixel signal of a frame (irradiance, or a half of the diffuse or specular
+// AOV) with the variance of its luminance.
+struct Signal {
+  const std::vector<glm::vec3>* value;
+  const std::vector<float>* variance;
+};
+struct AccumulatedSignal {
+  std::vector<glm::vec3> value;
+  std::vector<float> variance;
+  std::vector<std::uint8_t> reused;  // neighbour frames each pixel took
+};
+// accumulate_temporal() for any signal: `signals[i]` belongs to `neighbours[i]`.
+AccumulatedSignal accumulate_signal(const FeatureFrame& centre, Signal centre_signal,
+                                    const std::vector<const FeatureFrame*>& neighbours, const std::vector<Signal>& signals,
+                                    const TemporalSettings& settings);
+
 }  // namespace camanim::denoise

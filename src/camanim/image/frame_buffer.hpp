@@ -20,6 +20,14 @@ struct FrameBuffer {
   std::vector<float> albedo;  // optional AOV, 3 floats/pixel: linear base colour
   std::vector<float> samples; // optional AOV, 1 float/pixel: samples taken (adaptive sampling)
   std::vector<float> variance; // optional AOV, 1 float/pixel: variance of the pixel's mean luminance
+  // Optional AOVs, 3 floats/pixel each (RadianceResult::specular defines the split):
+  // diffuse + specular = rgb's colour (to rounding); the _half ones are the same
+  // split of the mean of the pixel's first spp / 2 samples (the other half is
+  // 2 x full - half), for denoisers that cross-filter two independent halves.
+  std::vector<float> diffuse;
+  std::vector<float> specular;
+  std::vector<float> diffuse_half;
+  std::vector<float> specular_half;
 };
 
 }  // namespace camanim

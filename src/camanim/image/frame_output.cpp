@@ -416,6 +416,7 @@ struct FrameWriter::Scratch {
   ToneMap tone_map = ToneMap::none;
   double exposure_ev = 0.0;
   std::vector<float> rgba, depth, normal, albedo, variance, colour;
+  std::vector<float> diffuse, specular, diffuse_half, specular_half;
   std::vector<std::uint8_t> bytes;    // 8-bit pixels, or an EXR's pixels in its own formats
   std::vector<std::uint16_t> words;   // 16-bit pixels
 
@@ -461,6 +462,10 @@ WriteReport FrameWriter::write(const fs::path& file, const FrameBuffer& buffer, 
   check_size(buffer.albedo, pixels, 3, "albedo", true);
   check_size(buffer.samples, pixels, 1, "samples", true);
   check_size(buffer.variance, pixels, 1, "variance", true);
+  check_size(buffer.diffuse, pixels, 3, "diffuse", true);
+  check_size(buffer.specular, pixels, 3, "specular", true);
+  check_size(buffer.diffuse_half, pixels, 3, "diffuse_half", true);
+  check_size(buffer.specular_half, pixels, 3, "specular_half", true);
   if (overlay && (overlay->width != buffer.width || overlay->height != buffer.height))
     throw InternalError("write_frame: overlay is " + std::to_string(overlay->width) + "x" + std::to_string(overlay->height) +
                         ", frame is " + std::to_string(buffer.width) + "x" + std::to_string(buffer.height));
@@ -476,6 +481,12 @@ WriteReport FrameWriter::write(const fs::path& file, const FrameBuffer& buffer, 
   const std::vector<float>& normal = sanitised(buffer.normal, scratch.normal, false, report.nonfinite_aov_values);
   const std::vector<float>& albedo = sanitised(buffer.albedo, scratch.albedo, false, report.nonfinite_aov_values);
   const std::vector<float>& variance = sanitised(buffer.variance, scratch.variance, false, report.nonfinite_aov_values);
+  const std::vector<float>& diffuse = sanitised(buffer.diffuse, scratch.diffuse, false, report.nonfinite_aov_values);
+  const std::vector<float>& specular = sanitised(buffer.specular, scratch.specular, false, report.nonfinite_aov_values);
+  const std::vector<float>& diffuse_half =
+      sanitised(buffer.diffuse_half, scratch.diffuse_half, false, report.nonfinite_aov_values);
+  const std::vector<float>& specular_half =
+      sanitised(buffer.specular_half, scratch.specular_half, false, report.nonfinite_aov_values);
 
   const auto entries = metadata_entries(metadata, transform_summary(format, settings, bits));
 
@@ -489,6 +500,13 @@ WriteReport FrameWriter::write(const fs::path& file, const FrameBuffer& buffer, 
     if (!albedo.empty()) layers.push_back({"albedo", &albedo, {"albedo.R", "albedo.G", "albedo.B"}, false});
     if (!buffer.samples.empty()) layers.push_back({"samples", &buffer.samples, {"samples"}, true});
     if (!variance.empty()) layers.push_back({"variance", &variance, {"variance"}, true});
+    // Full float: the denoiser recombines them, and 2 x full - half needs the precision.
+    if (!diffuse.empty()) layers.push_back({"diffuse", &diffuse, {"diffuse.R", "diffuse.G", "diffuse.B"}, true});
+    if (!specular.empty()) layers.push_back({"specular", &specular, {"specular.R", "specular.G", "specular.B"}, true});
+    if (!diffuse_half.empty())
+      layers.push_back({"diffuse_half", &diffuse_half, {"diffuse_half.R", "diffuse_half.G", "diffuse_half.B"}, true});
+    if (!specular_half.empty())
+      layers.push_back({"specular_half", &specular_half, {"specular_half.R", "specular_half.G", "specular_half.B"}, true});
     return layers;
   }();
 

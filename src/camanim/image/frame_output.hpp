@@ -101,9 +101,10 @@ struct WriteReport {
 
 // Writes `buffer` to `file` in the format of its extension, with `metadata`
 // in the header. AOVs present in the buffer become extra channels of an EXR
-// frame (Z; N.X N.Y N.Z; albedo.R albedo.G albedo.B; samples; variance) or,
-// for png/jpg/tif, separate EXR files named by aov_path() ("depth", "normal",
-// "albedo", "samples", "variance").
+// frame (Z; N.X N.Y N.Z; albedo.R albedo.G albedo.B; samples; variance;
+// diffuse.R..B; specular.R..B; diffuse_half.R..B; specular_half.R..B) or, for
+// png/jpg/tif, separate EXR files named by aov_path() ("depth", "normal",
+// "albedo", "samples", "variance", "diffuse", "specular", "diffuse_half", "specular_half").
 // Missing parent directories are created. Every file is first written to a
 // hidden temporary in the target's directory and renamed over the target only
 // when complete (AOV files first, the frame last), so a failure never leaves a

@@ -53,13 +53,18 @@ void ShotSession::render(int frame, std::uint64_t seed, RenderedFrame& result) c
   const int batches = plan_.spec().batches;
   if (batches <= 1 && plan_.spec().denoise) {
     RenderSettings with_features = settings;
-    with_features.aov_depth = with_features.aov_normal = with_features.aov_albedo = with_features.aov_variance = true;
+    with_features.aov_depth = with_features.aov_normal = with_features.aov_albedo = with_features.aov_variance =
+        with_features.aov_specular = true;
     FrameBuffer image = render_frame(render_scene(), result.camera, with_features, frame, &result.stats);
     result.image = denoise::denoise_buffer(image, result.camera, settings.transparent_background, {});
     if (!settings.aov_depth) result.image.depth.clear();
     if (!settings.aov_normal) result.image.normal.clear();
     if (!settings.aov_albedo) result.image.albedo.clear();
     if (!settings.aov_variance) result.image.variance.clear();
+    if (!settings.aov_specular)
+      for (std::vector<float>* values : {&result.image.diffuse, &result.image.specular, &result.image.diffuse_half,
+                                         &result.image.specular_half})
+        values->clear();
     return;
   }
   if (batches <= 1) {

@@ -199,6 +199,7 @@ ShadingBsdf::Evaluation ShadingBsdf::evaluate(const glm::vec3& wi) const {
   const glm::vec3 dielectric =
       bsdf_.base_color * (kInvPi * diffuse_weight) + schlick(glm::vec3(0.04f), wo_h) * specular_shape;
   result.f_cos = glm::mix(dielectric, metal, bsdf_.metallic) * wi.z;
+  result.diffuse_f_cos = bsdf_.base_color * (kInvPi * diffuse_weight * (1.0f - bsdf_.metallic) * wi.z);
   const float specular_pdf = wo_h > 0.0f ? g1_out_ * distribution / (4.0f * wo_.z) : 0.0f;
   result.pdf = p_specular_ * specular_pdf + (1.0f - p_specular_) * wi.z * kInvPi;
   return result;

@@ -43,6 +43,9 @@ class ShadingBsdf {
 
   struct Evaluation {
     glm::vec3 f_cos{0.0f};
+    // The Lambertian part of f_cos, (1 - metallic) times the dielectric's diffuse
+    // term; f_cos - diffuse_f_cos is the GGX lobes' part (the specular AOV's split).
+    glm::vec3 diffuse_f_cos{0.0f};
     float pdf = 0.0f;
   };
   Evaluation evaluate(const glm::vec3& wi) const;

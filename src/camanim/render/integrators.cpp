@@ -40,8 +40,12 @@ class ApartLights {
     for (std::size_t i = 0; i < lights_.size(); ++i) {
       samples_[i] = scene.lights().sample_punctual(lights_[i], surface.position);
       unshadowed_[i] = glm::vec3(0.0f);
-      if (glm::dot(samples_[i].direction, surface.geometric_normal) > 0.0f)
-        unshadowed_[i] = bsdf.evaluate(frame.to_local(samples_[i].direction)).f_cos * samples_[i].contribution;
+      unshadowed_specular_[i] = glm::vec3(0.0f);
+      if (glm::dot(samples_[i].direction, surface.geometric_normal) > 0.0f) {
+        const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(samples_[i].direction));
+        unshadowed_[i] = f.f_cos * samples_[i].contribution;
+        unshadowed_specular_[i] = (f.f_cos - f.diffuse_f_cos) * samples_[i].contribution;
+      }
       total_ += luminance(glm::max(unshadowed_[i], glm::vec3(0.0f)));
     }
   }
@@ -50,16 +54,21 @@ class ApartLights {
   // Sum of the luminance weights (0 when nothing lights the point; unknown when uniform()).
   float total() const { return total_; }
 
-  // One light in proportion to its weight, with one shadow ray; divided by its probability.
+  // One light in proportion to its weight, with one shadow ray; divided by its
+  // probability. `specular` receives the GGX lobes' part of the result.
   glm::vec3 sample(const SurfacePoint& surface, const ShadingBsdf& bsdf, const Frame& frame, const glm::vec3& origin,
-                   float u, std::uint64_t& rays) const {
+                   float u, std::uint64_t& rays, glm::vec3& specular) const {
+    specular = glm::vec3(0.0f);
     if (uniform()) {
       const auto index = std::min(lights_.size() - 1, static_cast<std::size_t>(u * static_cast<float>(lights_.size())));
       const LightSample sample = scene_.lights().sample_punctual(lights_[index], surface.position);
       if (glm::dot(sample.direction, surface.geometric_normal) <= 0.0f) return glm::vec3(0.0f);
-      const glm::vec3 f = bsdf.evaluate(frame.to_local(sample.direction)).f_cos;
+      const ShadingBsdf::Evaluation evaluation = bsdf.evaluate(frame.to_local(sample.direction));
+      const glm::vec3 f = evaluation.f_cos;
       if (max_component(f * sample.contribution) <= 0.0f || !visible(scene_, origin, sample, rays)) return glm::vec3(0.0f);
-      return f * sample.contribution * static_cast<float>(lights_.size());
+      const float count = static_cast<float>(lights_.size());
+      specular = (f - evaluation.diffuse_f_cos) * sample.contribution * count;
+      return f * sample.contribution * count;
     }
     if (!(total_ > 0.0f)) return glm::vec3(0.0f);
     float target = u * total_;
@@ -68,6 +77,7 @@ class ApartLights {
       if (weight <= 0.0f) continue;
       if (target < weight || i + 1 == lights_.size()) {
         if (!visible(scene_, origin, samples_[i], rays)) return glm::vec3(0.0f);
+        specular = unshadowed_specular_[i] * (total_ / weight);
         return unshadowed_[i] * (total_ / weight);
       }
       target -= weight;
@@ -79,6 +89,7 @@ class ApartLights {
   const RenderScene& scene_;
   const std::vector<PunctualLight>& lights_;
   std::array<glm::vec3, kMaxLights> unshadowed_;
+  std::array<glm::vec3, kMaxLights> unshadowed_specular_;
   std::array<LightSample, kMaxLights> samples_;
   float total_ = 0.0f;
 };
@@ -87,13 +98,16 @@ class ApartLights {
 // scaled by `share` (the probability of sampling the tree at all), with MIS
 // against BSDF sampling and one shadow ray.
 glm::vec3 one_tree_light(const RenderScene& scene, const SurfacePoint& surface, const ShadingBsdf& bsdf, const Frame& frame,
-                         const glm::vec3& origin, float share, float u_select, glm::vec2 u_point, std::uint64_t& rays) {
+                         const glm::vec3& origin, float share, float u_select, glm::vec2 u_point, std::uint64_t& rays,
+                         glm::vec3& specular) {
+  specular = glm::vec3(0.0f);
   const LightSample sample = scene.lights().sample_light(surface.position, surface.geometric_normal, u_select, u_point);
   if (!(sample.pdf > 0.0f || sample.delta) || glm::dot(sample.direction, surface.geometric_normal) <= 0.0f)
     return glm::vec3(0.0f);
   const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sample.direction));
   const float weight = sample.delta ? 1.0f : power_heuristic(share * sample.pdf, f.pdf);
   if (max_component(f.f_cos * sample.contribution) <= 0.0f || !visible(scene, origin, sample, rays)) return glm::vec3(0.0f);
+  specular = (f.f_cos - f.diffuse_f_cos) * sample.contribution * (weight / share);
   return f.f_cos * sample.contribution * (weight / share);
 }
 
@@ -104,6 +118,7 @@ constexpr float kLeastShare = 0.1f;
 struct DirectLight {
   glm::vec3 apart{0.0f};  // from the lights kept apart, divided by all probabilities
   glm::vec3 tree{0.0f};   // from sample_light(), likewise
+  glm::vec3 apart_specular{0.0f}, tree_specular{0.0f};  // the GGX lobes' parts of the two
   float tree_share = 1.0f;  // probability the tree was sampled at all, for the MIS of emitters hit later
 };
 
@@ -119,10 +134,11 @@ DirectLight direct_light(const RenderScene& scene, const SurfacePoint& surface, 
   const float u_light = rng.get_1d(Slot::light_select);
   DirectLight result;
   if (!lights.uses_tree()) {
-    result.apart = apart.sample(surface, bsdf, frame, origin, u_light, rays);
+    result.apart = apart.sample(surface, bsdf, frame, origin, u_light, rays, result.apart_specular);
     if (lights.has_sampled_lights()) {
       const float u_select = rng.get_1d(Slot::emitter_select);
-      result.tree = one_tree_light(scene, surface, bsdf, frame, origin, 1.0f, u_select, rng.get_2d(Slot::emitter_point), rays);
+      result.tree = one_tree_light(scene, surface, bsdf, frame, origin, 1.0f, u_select, rng.get_2d(Slot::emitter_point), rays,
+                                   result.tree_specular);
     }
     return result;
   }
@@ -138,11 +154,12 @@ DirectLight direct_light(const RenderScene& scene, const SurfacePoint& surface, 
   if (u_light < result.tree_share) {
     const float u_select = rng.get_1d(Slot::emitter_select);
     result.tree = one_tree_light(scene, surface, bsdf, frame, origin, result.tree_share, u_select,
-                                 rng.get_2d(Slot::emitter_point), rays);
+                                 rng.get_2d(Slot::emitter_point), rays, result.tree_specular);
   } else {
     const float apart_share = 1.0f - result.tree_share;
     const float u = std::min((u_light - result.tree_share) / apart_share, 0x1.fffffep-1f);
-    result.apart = apart.sample(surface, bsdf, frame, origin, u, rays) / apart_share;
+    result.apart = apart.sample(surface, bsdf, frame, origin, u, rays, result.apart_specular) / apart_share;
+    result.apart_specular /= apart_share;
   }
   return result;
 }
@@ -180,15 +197,28 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
   float previous_tree_share = 1.0f;  // probability that next-event estimation sampled the tree there
   const LightSet& lights = scene.lights();
   const Environment& environment = scene.environment();
+  const bool split = settings.aov_specular;
+  // Per channel, the GGX lobes' share of the first hit's BSDF in the sampled
+  // direction: the part of everything gathered past the first hit that is specular.
+  glm::vec3 specular_share(0.0f);
 
-  // Clamps indirect contributions when asked, like Cycles' "clamp indirect".
-  const auto add = [&](const glm::vec3& contribution, int bounce) {
+  // Clamps indirect contributions when asked, like Cycles' "clamp indirect";
+  // `specular` is the contribution's specular part, clamped by the same factor.
+  const auto add_split = [&](const glm::vec3& contribution, int bounce, const glm::vec3& specular) {
     glm::vec3 value = contribution;
+    float scale = 1.0f;
     if (bounce > 0 && settings.clamp_indirect > 0.0f) {
       const float peak = max_component(value);
-      if (peak > settings.clamp_indirect) value *= settings.clamp_indirect / peak;
+      if (peak > settings.clamp_indirect) {
+        scale = settings.clamp_indirect / peak;
+        value *= scale;
+      }
     }
     result.radiance += value;
+    if (split) result.specular += specular * scale;
+  };
+  const auto add = [&](const glm::vec3& contribution, int bounce) {
+    add_split(contribution, bounce, bounce > 0 ? contribution * specular_share : glm::vec3(0.0f));
   };
 
   for (int bounce = 0;; ++bounce) {
@@ -221,8 +251,13 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
 
     const DirectLight direct = direct_light(scene, surface, bsdf, frame, point, rng, rays);
-    add(throughput * direct.apart, bounce);  // added apart: clamping is per light sample
-    add(throughput * direct.tree, bounce);
+    if (bounce == 0) {  // the first hit: split by the lobes' values towards the lights
+      add_split(direct.apart, 0, direct.apart_specular);
+      add_split(direct.tree, 0, direct.tree_specular);
+    } else {
+      add(throughput * direct.apart, bounce);  // added apart: clamping is per light sample
+      add(throughput * direct.tree, bounce);
+    }
 
     const Environment::Sample sky = environment.needs_light_sampling() ? environment.sample(rng.get_2d(Slot::environment_point))
                                                                         : Environment::Sample{};
@@ -230,8 +265,12 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
       const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sky.direction));
       if (max_component(f.f_cos) > 0.0f && max_component(sky.radiance) > 0.0f) {
         ++rays;
-        if (!scene.tracer().occluded(point, sky.direction, 0.0f, kInfinity))
-          add(throughput * f.f_cos * sky.radiance / sky.pdf * power_heuristic(sky.pdf, f.pdf), bounce);
+        if (!scene.tracer().occluded(point, sky.direction, 0.0f, kInfinity)) {
+          const float weight = power_heuristic(sky.pdf, f.pdf);
+          const glm::vec3 value = throughput * f.f_cos * sky.radiance / sky.pdf * weight;
+          if (bounce == 0) add_split(value, 0, (f.f_cos - f.diffuse_f_cos) * sky.radiance / sky.pdf * weight);
+          else add(value, bounce);
+        }
       }
     }
 
@@ -240,6 +279,11 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     if (!(scattered.pdf > 0.0f)) break;
     const glm::vec3 next_direction = frame.to_world(scattered.wi);
     if (glm::dot(next_direction, surface.geometric_normal) <= 0.0f) break;  // below the true surface
+    if (split && bounce == 0) {
+      const ShadingBsdf::Evaluation f = bsdf.evaluate(scattered.wi);
+      for (int c = 0; c < 3; ++c)
+        specular_share[c] = f.f_cos[c] > 0.0f ? std::clamp(1.0f - f.diffuse_f_cos[c] / f.f_cos[c], 0.0f, 1.0f) : 0.0f;
+    }
     throughput *= scattered.weight;
     previous_bsdf_pdf = scattered.pdf;
     previous_point = surface.position;

@@ -24,6 +24,14 @@ struct CameraRay {
 
 struct RadianceResult {
   glm::vec3 radiance{0.0f};
+  // The part of `radiance` reflected by the GGX (specular) lobes at the camera
+  // ray's first hit, with settings.aov_specular (path only; 0 otherwise). Every
+  // hit is non-delta (GGX alpha >= 1e-3), so the split is at the first hit: light
+  // sampled there (lights, sky) is split by the ratio of the two lobes' values
+  // towards it, and everything the BSDF-sampled continuation gathers by their
+  // ratio in the sampled direction. Emission seen directly and the sky behind a
+  // missed ray count as diffuse. The diffuse part is radiance - specular.
+  glm::vec3 specular{0.0f};
   bool hit = false;  // the camera ray hit geometry (alpha coverage)
 };
 

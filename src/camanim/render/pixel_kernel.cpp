@@ -58,11 +58,13 @@ void PixelKernel::add_samples(int x, int y, int first, int end, SampleSums& sums
       case Integrator::eyelight: break;  // packets: see the eyelight blocks in renderer.cpp
     }
     if (!result.hit && settings_->transparent_background) result.radiance = glm::vec3(0.0f);
-    if (!finite(result.radiance)) {
+    if (!finite(result.radiance) || !finite(result.specular)) {
       ++sums.nonfinite;
       result.radiance = glm::vec3(0.0f);
+      result.specular = glm::vec3(0.0f);
     }
     sums.radiance += result.radiance;
+    sums.specular += result.specular;
     sums.covered += result.hit ? 1 : 0;
     ++sums.count;
   }

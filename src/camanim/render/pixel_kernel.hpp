@@ -36,6 +36,7 @@ struct FastPinhole {
 // Sums over a range of a pixel's samples.
 struct SampleSums {
   glm::vec3 radiance{0.0f};  // linear RGB, non-finite samples zeroed
+  glm::vec3 specular{0.0f};  // its specular part (settings.aov_specular)
   int covered = 0;           // samples whose camera ray hit geometry (alpha)
   int count = 0;
   std::uint64_t rays = 0;

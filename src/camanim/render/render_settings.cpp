@@ -87,7 +87,7 @@ std::string describe_render_settings(const RenderSettings& settings) {
   text.add("background", settings.transparent_background ? "transparent" : "environment");
   std::string aovs;
   for (const auto& [on, name] : {std::pair{settings.aov_depth, "depth"}, {settings.aov_normal, "normal"}, {settings.aov_albedo, "albedo"},
-                                 {settings.aov_variance, "variance"}})
+                                 {settings.aov_variance, "variance"}, {settings.aov_specular, "specular"}})
     if (on) aovs.append(aovs.empty() ? "" : ",").append(name);
   return text.add("aov", aovs.empty() ? "none" : aovs).str();
 }

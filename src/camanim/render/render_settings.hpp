@@ -103,6 +103,9 @@ struct RenderSettings {
   bool aov_normal = false;
   bool aov_albedo = false;
   bool aov_variance = false;  // fixed sampling with spp >= 2 only (renderer.cpp)
+  // Diffuse and specular radiance and their half-sample means (RadianceResult::specular):
+  // fixed sampling with the path and ao integrators only (renderer.cpp).
+  bool aov_specular = false;
 
   int samples_per_pixel() const { return spp > 0 ? spp : default_spp(integrator); }
   // Adaptive sampling applies to the integrators whose noise it can judge (path, ao).

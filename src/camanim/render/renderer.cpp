@@ -145,14 +145,23 @@ void write_aovs(const render::PixelKernel& kernel, int x, int y, FrameBuffer& bu
 // range) and the variance of their mean's luminance from the spread of the block
 // means: s^2 / blocks. Blocks of a scrambled Sobol sequence are each stratified, so
 // this overestimates slightly, which only makes a denoiser more careful. 0 for spp < 2.
-float add_samples_with_variance(const render::PixelKernel& kernel, int x, int y, int spp, render::SampleSums& sums) {
-  const int blocks = std::min(spp, 4);
+// `first_half`, when given, receives the sums of samples [0, spp / 2) (then three
+// samples are split in two blocks, not three, so that spp / 2 is a block boundary).
+float add_samples_with_variance(const render::PixelKernel& kernel, int x, int y, int spp, render::SampleSums& sums,
+                                render::SampleSums* first_half = nullptr) {
+  const int blocks = first_half && spp == 3 ? 2 : std::min(spp, 4);
   std::array<float, 4> means{};
   for (int b = 0; b < blocks; ++b) {
     render::SampleSums part;
     kernel.add_samples(x, y, spp * b / blocks, spp * (b + 1) / blocks, part);
     means[static_cast<std::size_t>(b)] = render::luminance(part.radiance) / static_cast<float>(std::max(part.count, 1));
+    if (first_half && 2 * b < blocks) {
+      first_half->radiance += part.radiance;
+      first_half->specular += part.specular;
+      first_half->count += part.count;
+    }
     sums.radiance += part.radiance;
+    sums.specular += part.specular;
     sums.covered += part.covered;
     sums.count += part.count;
     sums.rays += part.rays;
@@ -170,6 +179,22 @@ float add_samples_with_variance(const render::PixelKernel& kernel, int x, int y,
 void store(FrameBuffer& buffer, int x, int y, const glm::vec4& rgba) {
   const std::size_t index = (static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer.width) + static_cast<std::size_t>(x)) * 4;
   for (int c = 0; c < 4; ++c) buffer.rgba[index + static_cast<std::size_t>(c)] = rgba[c];
+}
+
+// The diffuse / specular split of a pixel's mean (diffuse = mean - specular, so the
+// two add up to the colour to one rounding) and of its first half's.
+void store_split(FrameBuffer& buffer, int x, int y, const render::SampleSums& sums, const render::SampleSums& first_half) {
+  const std::size_t index = (static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer.width) + static_cast<std::size_t>(x)) * 3;
+  const auto split = [&](const render::SampleSums& part, std::vector<float>& diffuse, std::vector<float>& specular) {
+    const float n = static_cast<float>(std::max(part.count, 1));
+    const glm::vec3 mean = part.radiance / n, mean_specular = part.specular / n;
+    for (int c = 0; c < 3; ++c) {
+      specular[index + static_cast<std::size_t>(c)] = mean_specular[c];
+      diffuse[index + static_cast<std::size_t>(c)] = mean[c] - mean_specular[c];
+    }
+  };
+  split(sums, buffer.diffuse, buffer.specular);
+  split(first_half.count > 0 ? first_half : sums, buffer.diffuse_half, buffer.specular_half);
 }
 
 }  // namespace
@@ -203,6 +228,10 @@ void render_frame(const RenderScene& scene, const FrameCamera& camera, const Ren
   size_for(buffer.albedo, settings.aov_albedo, 3);
   size_for(buffer.variance, variance, 1);
   size_for(buffer.samples, settings.adaptive_sampling(), 1);
+  const bool split = settings.aov_specular && !settings.adaptive_sampling() &&
+                     (settings.integrator == Integrator::path || settings.integrator == Integrator::ao);
+  for (std::vector<float>* values : {&buffer.diffuse, &buffer.specular, &buffer.diffuse_half, &buffer.specular_half})
+    size_for(*values, split, 3);
 
   const render::PixelKernel kernel(scene, camera, settings, frame);
   const int tiles_x = (camera.width + kTileSize - 1) / kTileSize;
@@ -244,13 +273,16 @@ void render_frame(const RenderScene& scene, const FrameCamera& camera, const Ren
         const int spp = settings.samples_per_pixel();
         for (int y = ty; y < y_end; ++y)
           for (int x = tx; x < x_end; ++x) {
-            render::SampleSums sums;
-            if (variance)
-              buffer.variance[static_cast<std::size_t>(y) * static_cast<std::size_t>(camera.width) + static_cast<std::size_t>(x)] =
-                  add_samples_with_variance(kernel, x, y, spp, sums);
-            else
+            render::SampleSums sums, first_half;
+            const std::size_t pixel = static_cast<std::size_t>(y) * static_cast<std::size_t>(camera.width) + static_cast<std::size_t>(x);
+            if (variance || split) {
+              const float pixel_variance = add_samples_with_variance(kernel, x, y, spp, sums, split ? &first_half : nullptr);
+              if (variance) buffer.variance[pixel] = pixel_variance;
+            } else {
               kernel.add_samples(x, y, 0, spp, sums);
+            }
             store(buffer, x, y, sums.mean());
+            if (split) store_split(buffer, x, y, sums, first_half);
             rays += sums.rays;
             nonfinite += sums.nonfinite;
           }
