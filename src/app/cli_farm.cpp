@@ -6,6 +6,7 @@
 #include "app/cli_shot_options.hpp"
 #include "app/commands.hpp"
 #include "camanim/base/errors.hpp"
+#include "camanim/base/text.hpp"
 #include "camanim/pipeline/farm_slurm.hpp"
 #include "camanim/pipeline/shot_status.hpp"
 #include "camanim/sequence/frame_list.hpp"
@@ -52,8 +53,8 @@ int run_farm_slurm(FarmOptions& o, const CLI::App& command) {
   o.farm.program = o.program.empty() ? fs::read_symlink("/proc/self/exe") : fs::absolute(o.program);
   o.farm.script = o.script.empty() ? frame_output_path(output.pattern, 0).parent_path() / "farm" / "render.sbatch" : fs::path(o.script);
   const SlurmScripts scripts = write_slurm_scripts(o.farm);
-  std::cout << "wrote " << scripts.render_script.string() << " (" << scripts.chunks.size() << " array tasks for "
-            << o.farm.frames.size() << " of " << status.frames.size() << " frames) and " << scripts.status_script.string()
+  std::cout << "wrote " << scripts.render_script.string() << " (" << count_of(scripts.chunks.size(), "array task") << " for "
+            << o.farm.frames.size() << " of " << count_of(status.frames.size(), "frame") << ") and " << scripts.status_script.string()
             << "; logs go to " << scripts.log_folder.string() << '\n';
   if (!o.submit) {
     std::cout << "submit with: id=$(sbatch --parsable " << shell_quote(scripts.render_script.string())
@@ -61,7 +62,7 @@ int run_farm_slurm(FarmOptions& o, const CLI::App& command) {
     return static_cast<int>(ExitCode::ok);
   }
   const SlurmSubmission submission = submit_slurm_scripts(scripts);
-  std::cout << "render job " << submission.render_job << " (" << scripts.chunks.size() << " array tasks)\n"
+  std::cout << "render job " << submission.render_job << " (" << count_of(scripts.chunks.size(), "array task") << ")\n"
             << "status job " << submission.status_job << " (after " << submission.render_job << ")\n";
   return static_cast<int>(ExitCode::ok);
 }

@@ -38,7 +38,7 @@ void print_text(const ShotStatus& status, const std::string& pattern, bool list,
     if (frame.state == FrameState::stale) out << " (" << frame.file.string() << " was rendered with other inputs)";
     out << '\n';
   }
-  out << pattern << ": " << status.frames.size() << " frames: ";
+  out << pattern << ": " << count_of(status.frames.size(), "frame") << ": ";
   for (std::size_t state = 0; state < kFrameStateNames.size(); ++state)
     out << (state ? ", " : "") << status.counts[state] << ' ' << kFrameStateNames[state];
   out << '\n';

@@ -1,1 +1,1 @@
-target_sources(camanim_tests PRIVATE test_hash.cpp test_files.cpp test_json_fields.cpp)
+target_sources(camanim_tests PRIVATE test_hash.cpp test_files.cpp test_json_fields.cpp test_text.cpp)

@@ -221,7 +221,7 @@ if(CAMANIM_RENDERING)
            ${reference_frames}/frame_0000.png tests/scene/data/rgba8.png)
   cli_test(compare_unreadable 2 ONE_LINE STDERR "cannot read image" ARGS compare ${reference_frames}/frame_0000.png
            tests/cli/data/example.json)
-  cli_test(regress_poses_only 0 STDOUT "1 checks, 0 failed" ARGS regress tests/reference/manifest.json --case flythrough-poses)
+  cli_test(regress_poses_only 0 STDOUT "1 check, 0 failed" ARGS regress tests/reference/manifest.json --case flythrough-poses)
   cli_test(regress_unknown_case 2 ONE_LINE STDERR "no case named 'nope'" ARGS regress tests/reference/manifest.json --case nope)
 endif()
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "camanim/camera/look_at.hpp"
 #include "camanim/render/adaptive_sampling.hpp"
@@ -120,4 +121,25 @@ TEST_CASE("adaptive: the image agrees with fixed sampling within its own noise",
     level += reference.rgba[i];
   }
   CHECK(std::abs(difference) / level < 0.005);  // no bias from stopping where the image is bright or dark
+}
+
+TEST_CASE("adaptive: progress within the frame climbs over the rounds and ends at the last round's tiles", "[render][adaptive]") {
+  const SphereShot shot;
+  std::mutex mutex;
+  int calls = 0, highest = 0, total_seen = 0;
+  bool within = true;
+  const TileProgress progress = [&](int done, int total) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    ++calls;
+    highest = std::max(highest, done);
+    within = within && done >= 0 && done <= total;
+    total_seen = total;
+  };
+  const FrameBuffer frame = render_frame(shot.render_scene, shot.camera, shot.settings, 3, nullptr, nullptr, progress);
+  // 16 to 256 samples is 5 rounds of 3x2 tiles of 16x16 pixels at most; the sphere keeps all 5.
+  CHECK(total_seen == 5 * 6);
+  CHECK(within);
+  CHECK(calls >= 5);
+  CHECK(highest == total_seen);
+  CHECK(frame.samples.size() == 48u * 32u);
 }

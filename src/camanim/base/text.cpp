@@ -8,6 +8,14 @@
 
 namespace camanim {
 
+std::string count_of(std::size_t count, std::string_view noun) {
+  std::string text = std::to_string(count);
+  text += ' ';
+  text += noun;
+  if (count != 1) text += 's';
+  return text;
+}
+
 std::string format_double(double value) {
   if (value == 0.0) return "0";  // also folds -0 so exports never show "-0"
   std::array<char, 32> buffer{};

@@ -2,6 +2,7 @@
 // formatting for exports and "did you mean" suggestions for typos.
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <string>
 #include <string_view>
@@ -10,6 +11,10 @@ namespace camanim {
 
 // Shortest decimal text that reads back as exactly the same double.
 std::string format_double(double value);
+
+// "1 frame", "3 frames": a count with its noun in the right number (regular
+// English plurals: the noun + "s").
+std::string count_of(std::size_t count, std::string_view noun);
 
 // First non-empty line of a library message, without trailing blanks (one-line
 // errors), or `fallback` when the message is empty.

@@ -147,8 +147,8 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   const std::vector<int> pending = images.pending(ShotFingerprints(plan, images.extra_settings()), frames);
   report.frames_skipped = static_cast<int>(frames.size() - pending.size());
   if (report.frames_skipped > 0)
-    log << "camanim: keeping " << report.frames_skipped << " of " << frames.size()
-        << " frames that are up to date (--skip-existing)\n";
+    log << "camanim: keeping " << report.frames_skipped << " of " << count_of(frames.size(), "frame")
+        << " that " << (report.frames_skipped == 1 ? "is" : "are") << " up to date (--skip-existing)\n";
   if (pending.empty()) {
     encode_frames();
     report.total_seconds = seconds_since(start);
@@ -167,14 +167,15 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
     log << "camanim: settings " << session.settings_text(images.extra_settings()) << "\ncamanim: scene loaded in "
         << format_double(std::round(report.load_seconds * 1000) / 1000) << " s, built in "
         << format_double(std::round(report.build_seconds * 1000) / 1000) << " s; rendering " << pending.size() << " of "
-        << frames.size() << " frames to " << job.output.pattern << '\n';
+        << count_of(frames.size(), "frame") << " to " << job.output.pattern << '\n';
   ProgressReporter progress(static_cast<int>(pending.size()), log, log_is_terminal, {}, job.verbose);
   FrameSink* const sinks[] = {&images};
   const SequenceReport rendered =
       render_sequence(session, pending, sinks, &progress, log, gate ? FrameGate(std::ref(*gate)) : FrameGate());
   if (rendered.frames_rendered > 0) progress.finish(job.output.pattern);
   if (report.frames_claimed_elsewhere > 0)
-    log << "camanim: left " << report.frames_claimed_elsewhere << " frames to the other workers that claimed them\n";
+    log << "camanim: left " << count_of(report.frames_claimed_elsewhere, "frame")
+        << " to the other workers that claimed them\n";
   report.frames_rendered = rendered.frames_rendered;
   report.render_seconds = rendered.render_seconds;
   report.rays = rendered.rays;

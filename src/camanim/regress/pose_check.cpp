@@ -8,6 +8,7 @@
 
 #include "camanim/base/errors.hpp"
 #include "camanim/base/files.hpp"
+#include "camanim/base/text.hpp"
 #include "camanim/sequence/sample_export.hpp"
 
 namespace camanim {
@@ -82,9 +83,9 @@ PoseCheckResult check_poses(const Shot& shot, const PoseGolden& golden) {
   }
   std::vector<std::string> problems;
   if (r.golden_frames != r.frames)
-    problems.push_back("the shot has " + std::to_string(r.frames) + " frames, the golden " + std::to_string(r.golden_frames));
+    problems.push_back("the shot has " + count_of(r.frames, "frame") + ", the golden " + std::to_string(r.golden_frames));
   if (r.frames_failed > 0)
-    problems.push_back(std::to_string(r.frames_failed) + " frames moved (max " + format_short(r.max_position_error) +
+    problems.push_back(count_of(r.frames_failed, "frame") + " moved (max " + format_short(r.max_position_error) +
                        " units, " + format_short(r.max_orientation_error) + " deg, vfov " + format_short(r.max_vfov_error) +
                        " deg; worst frame " + std::to_string(r.worst_frame) + ")");
   for (const std::string& problem : problems) r.reason += (r.reason.empty() ? "" : "; ") + problem;

@@ -278,7 +278,7 @@ RegressRun run_regress(const Manifest& manifest, const RegressOptions& options, 
     ProgressReporter progress(static_cast<int>(frames.size()), log, options.log_is_terminal, {}, options.verbose);
     render_sequence(session, frames, sinks, options.log_is_terminal || options.verbose ? &progress : nullptr, log);
     progress.clear_line();
-    log << "regress: " << c.name << ": " << frames.size() << " frames in "
+    log << "regress: " << c.name << ": " << count_of(frames.size(), "frame") << " in "
         << format_double(std::round(seconds_since(case_start) * 100) / 100) << " s\n";
   }
   run.scenes_loaded = library.scenes_loaded();

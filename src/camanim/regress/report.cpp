@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "camanim/base/errors.hpp"
+#include "camanim/base/text.hpp"
 #include "camanim/regress/regress.hpp"
 #include "camanim/base/files.hpp"
 
@@ -94,8 +95,9 @@ void print_regress_table(const RegressRun& run, std::ostream& out) {
         << o->message << '\n';
   }
   const int failures = run.failures();
-  out << "regress: " << run.outcomes.size() << " checks, " << failures << " failed, " << run.changed.size()
-      << " files written; " << run.scenes_loaded << " scenes loaded, " << run.bvh_builds << " BVH builds, "
+  out << "regress: " << count_of(run.outcomes.size(), "check") << ", " << failures << " failed, "
+      << count_of(run.changed.size(), "file") << " written; " << count_of(run.scenes_loaded, "scene") << " loaded, "
+      << count_of(run.bvh_builds, "BVH build") << ", "
       << fixed(run.seconds, 2) << " s\n";
 }
 

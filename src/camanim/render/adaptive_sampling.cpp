@@ -31,7 +31,8 @@ float adaptive_error(const glm::vec3& first_half_sum, const glm::vec3& second_ha
   return (spread.x + spread.y + spread.z) / (mean.x + mean.y + mean.z + 0.3f);
 }
 
-AdaptiveStats render_adaptive(const PixelKernel& kernel, FrameBuffer& buffer, std::chrono::steady_clock::time_point start) {
+AdaptiveStats render_adaptive(const PixelKernel& kernel, FrameBuffer& buffer, std::chrono::steady_clock::time_point start,
+                              const std::function<void(int done, int total)>& progress) {
   const RenderSettings& settings = kernel.settings();
   const int width = buffer.width, height = buffer.height;
   const int most = settings.samples_per_pixel();
@@ -42,6 +43,11 @@ AdaptiveStats render_adaptive(const PixelKernel& kernel, FrameBuffer& buffer, st
   };
   std::atomic<std::uint64_t> rays{0}, nonfinite{0};
   AdaptiveStats stats;
+  int most_rounds = 1;
+  for (int target = adaptive_min_spp(settings); target < most; target = std::min(most, 2 * target)) ++most_rounds;
+  const int tiles = ((width + kTile - 1) / kTile) * ((height + kTile - 1) / kTile);
+  const std::size_t pixels = states.size();
+  std::atomic<std::size_t> pixels_done{0};
 
   for (int target = adaptive_min_spp(settings);; target = std::min(most, 2 * target)) {
     const auto round_start = std::chrono::steady_clock::now();
@@ -62,7 +68,12 @@ AdaptiveStats render_adaptive(const PixelKernel& kernel, FrameBuffer& buffer, st
         }
       rays += tile_rays;
       nonfinite += tile_nonfinite;
+      if (progress) {
+        const std::size_t done = pixels_done += tile.rows().size() * tile.cols().size();
+        progress(stats.rounds * tiles + static_cast<int>(done * static_cast<std::size_t>(tiles) / pixels), most_rounds * tiles);
+      }
     });
+    pixels_done = 0;
     ++stats.rounds;
     if (target >= most) break;
 

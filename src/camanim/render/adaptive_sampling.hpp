@@ -18,6 +18,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 
 #include "camanim/image/frame_buffer.hpp"
 #include "camanim/render/pixel_kernel.hpp"
@@ -31,7 +32,10 @@ struct AdaptiveStats {
 };
 
 // Fills buffer.rgba and buffer.samples (sized by the caller) for every pixel.
-AdaptiveStats render_adaptive(const PixelKernel& kernel, FrameBuffer& buffer, std::chrono::steady_clock::time_point start);
+// `progress` (called from worker threads) counts 16x16 tiles over the most
+// rounds the frame can take, so a frame whose pixels all stop early jumps to the end.
+AdaptiveStats render_adaptive(const PixelKernel& kernel, FrameBuffer& buffer, std::chrono::steady_clock::time_point start,
+                              const std::function<void(int done, int total)>& progress = {});
 
 // The relative error estimate above, from the sums of the two halves (each of `half` samples).
 float adaptive_error(const glm::vec3& first_half_sum, const glm::vec3& second_half_sum, int half);

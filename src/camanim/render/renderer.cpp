@@ -247,7 +247,7 @@ void render_frame(const RenderScene& scene, const FrameCamera& camera, const Ren
   const bool any_aov = settings.aov_depth || settings.aov_normal || settings.aov_albedo;
   const bool adaptive = settings.adaptive_sampling();
   if (adaptive) {
-    const render::AdaptiveStats adaptive_stats = render::render_adaptive(kernel, buffer, start);
+    const render::AdaptiveStats adaptive_stats = render::render_adaptive(kernel, buffer, start, progress);
     total_rays += adaptive_stats.rays;
     total_nonfinite += adaptive_stats.nonfinite;
   }
@@ -298,7 +298,8 @@ void render_frame(const RenderScene& scene, const FrameCamera& camera, const Ren
           for (int x = tx; x < x_end; ++x) write_aovs(kernel, x, y, buffer, rays);
       total_rays += rays;
       total_nonfinite += nonfinite;
-      if (progress) progress(++tiles_done, tiles_x * tiles_y);
+      // Adaptive frames report their rounds themselves; this pass only adds AOVs.
+      if (progress && !adaptive) progress(++tiles_done, tiles_x * tiles_y);
     }
   });
 

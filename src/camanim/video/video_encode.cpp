@@ -240,7 +240,7 @@ VideoReport encode_video(std::span<const fs::path> frames, const VideoOptions& o
 }
 
 std::string describe(const VideoReport& report, const fs::path& output) {
-  std::string text = "encoded " + std::to_string(report.frames) + " frames (" + std::to_string(report.width) + "x" +
+  std::string text = "encoded " + count_of(report.frames, "frame") + " (" + std::to_string(report.width) + "x" +
                      std::to_string(report.height) + ") at " + format_double(report.fps) + " fps with " +
                      std::string(to_string(report.codec));
   if (codec_info(report.codec).default_crf > 0) text += ", crf " + std::to_string(report.crf);
