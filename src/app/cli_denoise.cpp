@@ -13,7 +13,7 @@ namespace {
 
 struct DenoiseOptions {
   DenoiseJob job;
-  std::string tone_map = std::string(to_string(ToneMap::aces));
+  std::string tone_map = std::string(to_string(OutputSettings{}.tone_map));  // render's default
   std::string filter = std::string(to_string(denoise::SpatialFilter::nfor));
 };
 
