@@ -89,8 +89,8 @@ void print_info_text(const Scene& scene, std::ostream& out) {
   out << "scene: " << scene.source << '\n'
       << "triangles: " << scene.unique_triangle_count() << " unique, " << scene.instanced_triangle_count()
       << " instanced\n"
-      << "meshes: " << scene.meshes.size() << " (" << scene.primitive_count() << " primitives, "
-      << scene.instances.size() << " instances)\n"
+      << "meshes: " << scene.meshes.size() << " (" << count_of(scene.primitive_count(), "primitive") << ", "
+      << count_of(scene.instances.size(), "instance") << ")\n"
       << "materials: " << scene.materials.size() << '\n'
       << "textures: " << scene.images.size() << '\n'
       << "lights: " << scene.lights.size() << '\n'

@@ -2,6 +2,7 @@
 // and third-party models from Debian's assimp-testmodels, read where installed.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -344,4 +345,26 @@ TEST_CASE("scene: broken assimp models are refused with one-line errors", "[unit
       CHECK(std::string(e.what()).find('\n') == std::string::npos);
     }
   }
+}
+
+TEST_CASE("scene: animations, skins and morph targets that camanim ignores are each named in one warning", "[unit]") {
+  const fs::path morph_cube = kAssimpModels / "glTF-Sample-Models" / "AnimatedMorphCube-glTF" / "AnimatedMorphCube.gltf";
+  const fs::path skin = kAssimpModels / "simple_skin" / "simple_skin.gltf";
+  if (!fs::exists(morph_cube) || !fs::exists(skin)) {
+    if (std::getenv("CI")) FAIL("assimp-testmodels are missing under CI: " << morph_cube);
+    WARN("assimp-testmodels not installed; test skipped");
+    return;
+  }
+  const auto warnings_about = [](const Scene& scene, const char* text) {
+    std::size_t count = 0;
+    for (const std::string& warning : scene.warnings) count += warning.find(text) != std::string::npos ? 1 : 0;
+    return count;
+  };
+  const Scene morphing = load_gltf(morph_cube);
+  CHECK(warnings_about(morphing, "1 animation moving the scene is ignored") == 1);
+  CHECK(warnings_about(morphing, "morph targets are ignored") == 1);
+  const Scene skinned = load_gltf(skin);
+  CHECK(warnings_about(skinned, "animation moving the scene is ignored") == 1);
+  CHECK(warnings_about(skinned, "skinning is ignored") == 1);
+  for (const std::string& warning : skinned.warnings) CHECK(warning.find('\n') == std::string::npos);
 }
