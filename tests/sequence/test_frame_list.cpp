@@ -63,6 +63,10 @@ TEST_CASE("frames: spaces allowed, result sorted and unique", "[unit][frames]") 
 }
 
 TEST_CASE("frames: malformed lists are InputErrors quoting the item", "[unit][frames]") {
+  // Found by fuzz_frame_list: "+-" slipped a negative start past the sign check
+  // and the range then expanded to 722 million frames.
+  CHECK_THROWS_WITH(parse_frame_list("+-722000210..1", 1000), "--frames: '+-722000210..1': bad range start '+-722000210'");
+  CHECK_THROWS_WITH(parse_frame_list("+-3", 1000), "--frames: '+-3': bad range start '+'");
   using Catch::Contains;
   CHECK_THROWS_WITH(parse_frame_list("300-200", 400), "--frames: '300-200': range end before start");
   CHECK_THROWS_WITH(parse_frame_list("500", 240), "--frames: frame 500 is beyond the shot's last frame 239");

@@ -36,7 +36,11 @@ struct FrameListParser {
     text = trim(text);
     if (text.empty()) fail(item, std::string("missing ") + what);
     if (text.front() == '-') fail(item, std::string("negative ") + what + " (frames are numbered from 0)");
+    const std::string_view written = text;
     if (text.front() == '+') text.remove_prefix(1);
+    // from_chars takes a sign of its own: "+-5" would be -5 (found by fuzz_frame_list).
+    if (text.empty() || text.front() < '0' || text.front() > '9')
+      fail(item, std::string("bad ") + what + " '" + std::string(written) + "'");
     int value = 0;
     const char* end = text.data() + text.size();
     const auto [ptr, ec] = std::from_chars(text.data(), end, value);
