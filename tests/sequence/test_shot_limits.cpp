@@ -69,3 +69,14 @@ TEST_CASE("shot: a one-key path is a still of exactly one frame at the key's pos
   }
   CHECK(lint_path(path).empty());
 }
+
+TEST_CASE("shot: a still with constant-speed timing is one frame at the key, not an internal error", "[unit]") {
+  // Found by fuzz_path: the path format accepts constant speed on one key, but the
+  // shot's clock threw std::invalid_argument for the zero-length path.
+  const CameraPath path = parse_path_text(R"({"fps": 4, "timing": "constant-speed",
+      "keyframes": [{"time": 0, "position": [560, 300, 560], "look_at": [0, -40, 0]}]})",
+                                          "still.json");
+  const Shot shot(path);
+  REQUIRE(shot.frame_count() == 1);
+  CHECK(shot.sample(0).pose.position == glm::dvec3(560, 300, 560));
+}

@@ -8,6 +8,18 @@
 
 namespace camanim {
 
+namespace {
+
+// A still (one key) has nowhere to move, so constant speed (which the path
+// format allows there) means nothing: the still keeps the key's own timing.
+TimingOptions timing_of(const CameraPath& path) {
+  TimingOptions timing = path.timing;
+  if (path.keyframes.size() == 1) timing.mode = TimingMode::keys;
+  return timing;
+}
+
+}  // namespace
+
 int count_frames(double duration, double fps, bool open_end) {
   const double frames = duration * fps;
   const double slack = 1e-9 * std::max(1.0, frames);
@@ -18,7 +30,7 @@ int count_frames(double duration, double fps, bool open_end) {
 Shot::Shot(const CameraPath& path, std::optional<double> fps_override)
     : fps_(fps_override.value_or(path.fps)),
       track_(std::make_unique<CameraTrack>(track_keys(path), path.track)),
-      clock_(std::make_unique<ShotClock>(*track_, path.timing)),
+      clock_(std::make_unique<ShotClock>(*track_, timing_of(path))),
       lens_(path) {
   if (!(fps_ > 0.0)) throw std::invalid_argument("fps must be positive");
   // Checked before counting: a shot of 2.4e10 frames must be an error, not an int overflow.
