@@ -15,4 +15,6 @@ CAMANIM_BUILD_DIR="$build_dir" "$root/scripts/build.sh" -DCMAKE_CXX_COMPILER=cla
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/scripts/lsan.supp:print_suppressions=0}"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-(cd "$build_dir" && ctest --output-on-failure --parallel "$(nproc)")
+# The Slurm tests start a cluster and drive the claim code that farm.concurrent_workers
+# already runs here; leaving them out keeps .ci/run inside its 45 minutes (docs/reliability.md).
+(cd "$build_dir" && ctest --output-on-failure --parallel "$(nproc)" -E '^farm\.slurm')
