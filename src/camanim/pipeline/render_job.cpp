@@ -148,7 +148,7 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   report.frames_skipped = static_cast<int>(frames.size() - pending.size());
   if (report.frames_skipped > 0)
     log << "camanim: keeping " << report.frames_skipped << " of " << count_of(frames.size(), "frame")
-        << " that " << (report.frames_skipped == 1 ? "is" : "are") << " up to date (--skip-existing)\n";
+        << (frames.size() == 1 ? " that is" : " that are") << " up to date (--skip-existing)\n";
   if (pending.empty()) {
     encode_frames();
     report.total_seconds = seconds_since(start);
