@@ -1,7 +1,8 @@
 // The default look (docs/output.md): the README's fly-through through the
 // default view transform is neither washed out nor clipped, and the sun
 // outweighs the sky, which the first version got wrong (mean display luma
-// 0.74-0.8 with ACES and the old sky, 0.1-0.2% of the pixels near white).
+// 0.73-0.75 with ACES and the old sky, 0.05-0.13% of the pixels near white;
+// bench/frame_look at 480x270, docs/output.md).
 #include <catch2/catch.hpp>
 
 #include <sstream>
@@ -48,7 +49,8 @@ TEST_CASE("default look: the fly-through is mid-toned, unclipped, and lit by the
 
 TEST_CASE("default look: the sky gives less light than the sun and lamps on the fly-through", "[render]") {
   // Frame 250 (the long sunlit wall and the arcade) with and without the sky,
-  // in mean linear luminance: the sky's share was about half with the old sky.
+  // in mean linear luminance: the sky's share was 0.43 with the old sky
+  // (--environment-intensity 2 now).
   SceneLibrary library;
   std::ostringstream log;
   const auto mean_luminance = [&](float sky_intensity) {
