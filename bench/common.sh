@@ -17,3 +17,29 @@ need_package() {  # command package
   echo "installing $2 (for $1)" >&2
   $sudo apt-get install -y "$2" >/dev/null
 }
+
+# Reads "--some-name VALUE" options into the variables the script names (here
+# some_name), so each script lists its options once. -h/--help prints the
+# script's usage comment (lines USAGE, e.g. '2,16p'); "--" ends the options and
+# leaves the rest in the array passthrough.
+passthrough=()
+parse_options() {  # "name1 name2 ..." USAGE "$@"
+  local allowed=" $1 " usage="$2" name
+  shift 2
+  while [[ $# -gt 0 ]]; do
+    case "$1" in
+      -h|--help) sed -n "$usage" "$0"; exit 0 ;;
+      --) shift; passthrough=("$@"); return 0 ;;
+      --?*)
+        name="${1#--}"
+        name="${name//-/_}"
+        if [[ "$allowed" == *" $name "* && $# -ge 2 ]]; then
+          printf -v "$name" '%s' "$2"
+          shift 2
+          continue
+        fi ;;
+    esac
+    echo "$(basename "$0"): unknown option $1 (or its value is missing)" >&2
+    exit 2
+  done
+}

@@ -15,18 +15,7 @@ bounces=4
 threads=2
 repeats=3
 
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --build) build="$2"; shift 2 ;;
-    --resolution) resolution="$2"; shift 2 ;;
-    --spp) spp="$2"; shift 2 ;;
-    --threads) threads="$2"; shift 2 ;;
-    --repeats) repeats="$2"; shift 2 ;;
-    --work) work="$2"; shift 2 ;;
-    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
-    *) echo "compare_cycles.sh: unknown option $1" >&2; exit 2 ;;
-  esac
-done
+parse_options "build resolution spp threads repeats work" '2,8p' "$@"
 width="${resolution%x*}"
 height="${resolution#*x}"
 

@@ -23,21 +23,7 @@ repeats=3
 sequence_frames=24
 formats="png exr"
 
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --build) build="$2"; shift 2 ;;
-    --resolution) resolution="$2"; shift 2 ;;
-    --threads) threads="$2"; shift 2 ;;
-    --warmup) warmup="$2"; shift 2 ;;
-    --frames) frames="$2"; shift 2 ;;
-    --repeats) repeats="$2"; shift 2 ;;
-    --work) work="$2"; shift 2 ;;
-    --sequence-frames) sequence_frames="$2"; shift 2 ;;
-    --formats) formats="$2"; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
-    *) echo "compare_embree_viewer.sh: unknown option $1" >&2; exit 2 ;;
-  esac
-done
+parse_options "build resolution threads warmup frames repeats work sequence_frames formats" '2,12p' "$@"
 width="${resolution%x*}"
 height="${resolution#*x}"
 

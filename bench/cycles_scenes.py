@@ -14,20 +14,15 @@
 # Denoising and clamping are off; the view transform is Standard.
 import json
 import math
+import os
 import struct
 import sys
 import time
 
-import numpy
-
-numpy.bool = bool  # Blender 3.4's glTF importer still uses numpy.bool (removed in numpy 1.24)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blender_scene  # noqa: E402
 
 import bpy  # noqa: E402
-from mathutils import Vector  # noqa: E402
-
-
-def blender_from_gltf(x, y, z):
-    return Vector((x, -z, y))
 
 
 def gltf_lights(model):
@@ -66,55 +61,14 @@ def main():
     keep_lights = args[14] == "1"
     jobs = [job.split(":") for job in args[15:]]
 
-    bpy.ops.wm.read_factory_settings(use_empty=True)
-    bpy.ops.import_scene.gltf(filepath=model)
-    scene = bpy.context.scene
-    for obj in list(scene.objects):
-        if obj.type == "CAMERA" or (obj.type == "LIGHT" and not keep_lights):
-            bpy.data.objects.remove(obj, do_unlink=True)
+    scene = blender_scene.import_model(model, keep_lights)
     if keep_lights:
         match_lights(scene, model)
-
-    camera_data = bpy.data.cameras.new("bench")
-    camera_data.sensor_fit = "VERTICAL"
-    camera_data.angle = math.radians(vfov)
-    camera_data.clip_start = 0.01
-    camera_data.clip_end = 1.0e6
-    camera = bpy.data.objects.new("bench", camera_data)
-    scene.collection.objects.link(camera)
-    position = blender_from_gltf(px, py, pz)
-    target = blender_from_gltf(tx, ty, tz)
-    camera.location = position
-    camera.rotation_euler = (target - position).to_track_quat("-Z", "Y").to_euler()
-    scene.camera = camera
-
-    world = bpy.data.worlds.new("white")
-    world.use_nodes = True
-    background = world.node_tree.nodes["Background"]
-    background.inputs["Color"].default_value = (1.0, 1.0, 1.0, 1.0)
-    background.inputs["Strength"].default_value = world_strength
-    scene.world = world
-
-    render = scene.render
-    render.engine = "CYCLES"
-    render.resolution_x, render.resolution_y, render.resolution_percentage = width, height, 100
-    render.threads_mode = "FIXED"
-    render.threads = threads
-    render.film_transparent = False
-    render.image_settings.file_format = "OPEN_EXR"
-    render.image_settings.color_depth = "32"
-    scene.view_settings.view_transform = "Standard"
-    scene.view_settings.look = "None"
-
-    cycles = scene.cycles
-    cycles.device = "CPU"
-    cycles.use_denoising = False
-    cycles.max_bounces = bounces
-    cycles.diffuse_bounces = cycles.glossy_bounces = cycles.transmission_bounces = bounces
-    cycles.volume_bounces = cycles.transparent_max_bounces = bounces
-    cycles.sample_clamp_direct = 0.0
-    cycles.sample_clamp_indirect = 0.0
-    cycles.seed = 0
+    blender_scene.add_camera(scene, (px, py, pz), (tx, ty, tz), vfov)
+    blender_scene.set_white_world(scene, world_strength)
+    cycles = blender_scene.set_cycles(scene, width, height, threads, bounces)
+    scene.render.image_settings.file_format = "OPEN_EXR"
+    scene.render.image_settings.color_depth = "32"
 
     # An untimed 1-spp render loads everything first; a timed one then measures
     # the fixed cost of every render (scene sync, BVH build), which camanim pays once per run.

@@ -27,22 +27,7 @@ max_spp=256
 scenes="engine truck clearcoat colonnade"
 work=/tmp/camanim-bench/scenes
 
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --build) build="$2"; shift 2 ;;
-    --resolution) resolution="$2"; shift 2 ;;
-    --spp) spp="$2"; shift 2 ;;
-    --reference-spp) reference_spp="$2"; shift 2 ;;
-    --bounces) bounces="$2"; shift 2 ;;
-    --threads) threads="$2"; shift 2 ;;
-    --thresholds) thresholds="$2"; shift 2 ;;
-    --max-spp) max_spp="$2"; shift 2 ;;
-    --scenes) scenes="$2"; shift 2 ;;
-    --work) work="$2"; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
-    *) echo "cycles_scenes.sh: unknown option $1" >&2; exit 2 ;;
-  esac
-done
+parse_options "build resolution spp reference_spp bounces threads thresholds max_spp scenes work" '2,16p' "$@"
 width="${resolution%x*}"
 height="${resolution#*x}"
 

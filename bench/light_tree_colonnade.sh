@@ -24,32 +24,17 @@ threads=2
 work=/tmp/camanim-bench/light-tree
 scene="$bench_root/scenes/colonnade.glb"
 path="$bench_root/paths/flythrough.json"
-extra=()
-many=""
-while [[ $# -gt 0 ]]; do
-  case "$1" in
-    --build) build="$2"; shift 2 ;;
-    --resolution) resolution="$2"; shift 2 ;;
-    --spp) spp="$2"; shift 2 ;;
-    --frames) frames="$2"; shift 2 ;;
-    --threads) threads="$2"; shift 2 ;;
-    --scene) scene="$2"; shift 2 ;;
-    --path) path="$2"; shift 2 ;;
-    --many-lights) many="$2"; shift 2 ;;
-    --work) work="$2"; shift 2 ;;
-    --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
-    *) echo "light_tree_colonnade.sh: unknown option $1" >&2; exit 2 ;;
-  esac
-done
+many_lights=""
+parse_options "build resolution spp frames threads scene path many_lights work" '2,15p' "$@"
+extra=("${passthrough[@]}")
 /usr/bin/python3 -c 'import numpy, OpenImageIO' 2>/dev/null || need_package python3-openimageio python3-openimageio
 camanim="$build/src/app/camanim"
 [[ -x "$camanim" ]] || { echo "light_tree_colonnade.sh: build $camanim first" >&2; exit 2; }
 mkdir -p "$work"
-if [[ -n "$many" ]]; then
-  scene="$work/many_lights_$many.gltf"
+if [[ -n "$many_lights" ]]; then
+  scene="$work/many_lights_$many_lights.gltf"
   path="$work/many_lights_view.json"
-  /usr/bin/python3 "$here/scene_tools.py" manylights "$scene" "$many" >/dev/null
+  /usr/bin/python3 "$here/scene_tools.py" manylights "$scene" "$many_lights" >/dev/null
   /usr/bin/python3 "$here/scene_tools.py" path 0 1.7 -19 0 0.6 0 60 1280 720 "$path"
   frames=0
   extra=(--environment constant --environment-color 0,0,0 "${extra[@]}")
