@@ -42,14 +42,14 @@ TEST_CASE("agx: the curve is monotone and its table matches the formulas", "[uni
   const AgxView& view = agx_view();
   float previous = 0.0f;
   double worst = 0.0;
-  for (double stops = -12.0; stops <= 8.0; stops += 1.0 / 64.0) {
+  for (double stops = -12.0; stops <= 8.0; stops += 1.0 / 256.0) {
     const auto x = static_cast<float>(0.18 * std::exp2(stops));
     const float value = view.curve(x);
     CHECK(value >= previous);
     previous = value;
     worst = std::max(worst, static_cast<double>(std::abs(srgb_oetf(value) - srgb_oetf(AgxView::curve_exact(x)))));
   }
-  CHECK(worst < 0.5 / 255.0);  // the table never moves an 8-bit code by a whole step
+  CHECK(worst < 0.02 / 255.0);  // far below an 8-bit step: the table moves no code that is not on a rounding edge
 }
 
 TEST_CASE("agx: a brightening gold keeps its hue where the per-channel ACES fit skews it", "[unit]") {

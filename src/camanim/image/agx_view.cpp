@@ -1,6 +1,7 @@
 #include "camanim/image/agx_view.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "camanim/image/srgb.hpp"
@@ -46,19 +47,25 @@ float AgxView::curve_exact(float inset_linear) {
   return srgb_eotf(display_code(e));
 }
 
-AgxView::AgxView() {
-  for (int i = 0; i <= kTableSize; ++i)
-    table_[static_cast<std::size_t>(i)] = srgb_eotf(display_code(static_cast<float>(i) / kTableSize));
-  table_[0] = 0.0f;
+namespace {
+std::uint32_t bucket_of(float x) { return std::bit_cast<std::uint32_t>(x) >> 16; }
+float bucket_start(std::uint32_t bucket) { return std::bit_cast<float>(bucket << 16); }
+}  // namespace
+
+AgxView::AgxView() : first_bucket_(bucket_of(0.18f * std::exp2(kMinStops))) {
+  static_assert(kEntries >= 2);
+  for (int i = 0; i < kEntries; ++i)
+    table_[static_cast<std::size_t>(i)] = curve_exact(bucket_start(first_bucket_ + static_cast<std::uint32_t>(i)));
 }
 
 float AgxView::curve(float inset_linear) const {
-  if (!(inset_linear > 0.0f)) return 0.0f;
-  const float position = encoded(inset_linear) * kTableSize;
-  if (!(position > 0.0f)) return 0.0f;
-  if (!(position < static_cast<float>(kTableSize))) return 1.0f;
-  const auto i = static_cast<std::size_t>(position);
-  const float f = position - static_cast<float>(i);
+  if (!(inset_linear > 0.0f)) return 0.0f;  // also NaN
+  const std::uint32_t bucket = bucket_of(inset_linear);
+  if (bucket < first_bucket_) return 0.0f;  // below the encoding's black
+  const std::uint32_t i = bucket - first_bucket_;
+  if (i + 1 >= static_cast<std::uint32_t>(kEntries)) return 1.0f;  // past its white (and +inf)
+  // Within a bucket the mantissa, and so x, is linear in the low 16 bits.
+  const float f = static_cast<float>(std::bit_cast<std::uint32_t>(inset_linear) & 0xffffU) * (1.0f / 65536.0f);
   return table_[i] + f * (table_[i + 1] - table_[i]);
 }
 

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 namespace camanim {
 
@@ -38,8 +39,12 @@ class AgxView {
   static float curve_exact(float inset_linear);
 
  private:
-  static constexpr int kTableSize = 4096;
-  std::array<float, kTableSize + 1> table_{};  // display-linear at encoded values i / kTableSize
+  // The curve at 128 points an octave over the 16.5 stops it spans, indexed by
+  // the top 16 bits of the float (sign, exponent, 7 bits of mantissa), so a
+  // lookup needs no log2: between two points the curve is linear in x.
+  static constexpr int kEntries = 18 * 128 + 2;
+  std::array<float, kEntries> table_{};
+  std::uint32_t first_bucket_ = 0;  // the bucket of table_[0]
 };
 
 // The one shared instance (its table is built once, on first use).
