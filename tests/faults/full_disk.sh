@@ -44,8 +44,9 @@ set -e
 [[ $code -eq 2 ]] || fail "a full disk exited $code, not 2: $(cat "$work/full.log")"
 expected="camanim: error: $work/disk/frame_0002.png: cannot write the file: No space left on device"
 [[ $(tail -n 1 "$work/full.log") == "$expected" ]] || fail "the last line is not the error expected ($expected): $(cat "$work/full.log")"
-# Besides the error, only the run's own notes and progress lines.
-others=$(head -n -1 "$work/full.log" | grep -v -E '^(camanim: keeping 2 of 6 frames|frame [0-9]+/4 \(frame 000[23]\))' || true)
+# Besides the error, only the run's own note and frame 2's progress line: the
+# error follows the frame it is about, not a later frame's line.
+others=$(head -n -1 "$work/full.log" | grep -v -E '^(camanim: keeping 2 of 6 frames|frame 1/4 \(frame 0002\))' || true)
 [[ -z $others ]] || fail "more than one line of error: $others"
 [[ ! -e $work/disk/frame_0002.png ]] || fail "frame 2 was written although it did not fit ($(stat -c %s "$work/disk/frame_0002.png") bytes)"
 left=$(find "$work/disk" -name '.*' -type f)

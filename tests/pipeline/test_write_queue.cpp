@@ -18,7 +18,9 @@
 
 #include "camanim/base/errors.hpp"
 #include "camanim/base/files.hpp"
+#include "camanim/pipeline/frame_sink.hpp"
 #include "camanim/pipeline/render_job.hpp"
+#include "camanim/pipeline/scene_library.hpp"
 #include "camanim/pipeline/write_queue.hpp"
 #include "support/temp_folder.hpp"
 
@@ -126,6 +128,33 @@ TEST_CASE("write queue: the first failed write stops the queue and is rethrown o
   CHECK(written == 1);
 }
 
+TEST_CASE("write queue: settle(1) waits for the writes before the newest; check() reports a failure without waiting",
+          "[unit][write-queue]") {
+  WriteQueue queue(1, 2);
+  std::atomic<bool> release{false};
+  std::atomic<int> written{0};
+  queue.push([&](FrameWriter&) {
+    while (!release) std::this_thread::yield();
+    ++written;
+  });
+  queue.push([&](FrameWriter&) { ++written; });
+  std::atomic<bool> settled{false};
+  std::thread settler([&] {
+    queue.settle(1);
+    settled = true;
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  CHECK_FALSE(settled);  // the first write still holds the thread
+  queue.check();         // nothing failed: no throw, no wait
+  release = true;
+  settler.join();
+  CHECK(written >= 1);
+  queue.push([&](FrameWriter&) { throw OutputError("out/frame_0002.png: No space left on device"); });
+  queue.wait();
+  REQUIRE_THROWS_WITH(queue.check(), "out/frame_0002.png: No space left on device");
+  REQUIRE_THROWS_AS(queue.settle(1), OutputError);
+}
+
 TEST_CASE("render job: a write error on a frame stops the run, names the file and leaves no partial file",
           "[render][render-job][write-queue]") {
   const TempFolder folder("job_write_error");
@@ -147,6 +176,66 @@ TEST_CASE("render job: a write error on a frame stops the run, names the file an
   // One writer thread writes in order: nothing after the failed frame reaches the disk.
   for (const char* later : {"frame_0004.png", "frame_0005.png", "frame_0006.png", "frame_0007.png"})
     CHECK_FALSE(fs::exists(folder / later));
+}
+
+TEST_CASE("render job: a failed write's error follows its own frame's progress line, not a later frame's",
+          "[render][render-job][write-queue]") {
+  const TempFolder folder("job_write_error_order");
+  RenderJob job = eyelight_job(folder.path, "0-7");
+  job.output.overwrite = true;
+  fs::create_directories(folder / "frame_0003.png" / "taken");
+  std::ostringstream log, out;
+  REQUIRE_THROWS_AS(run_render_job(job, log, false, out), OutputError);
+  // Each progress line comes once the frames before it are on disk, so the
+  // last one is frame 2's or the failed frame 3's (when its write failed
+  // before the line), never a later frame's.
+  const std::string text = log.str();
+  INFO(text);
+  CHECK(text.find("(frame 0002)") != std::string::npos);
+  CHECK(text.find("(frame 0004)") == std::string::npos);
+}
+
+namespace {
+
+// Fails once it has consumed a frame; its check() lets the next frame start
+// (the first call) and then throws, as a failed background write does.
+class FailingSink final : public FrameSink {
+ public:
+  void consume(const ShotSession&, const FramePtr& frame) override {
+    consumed.push_back(frame->frame);
+    failed = true;
+  }
+  void check() override {
+    if (!failed) return;
+    if (checks_after_failure++ > 0) throw OutputError("out/frame_0000.png: No space left on device");
+  }
+  std::vector<int> consumed;
+  std::atomic<bool> failed{false};
+  std::atomic<int> checks_after_failure{0};
+};
+
+}  // namespace
+
+TEST_CASE("render sequence: a sink's failure stops the frame in progress at its next tile", "[render][write-queue]") {
+  ShotSpec spec;
+  spec.scene_file = std::string(CAMANIM_SOURCE_DIR) + "/scenes/colonnade.glb";
+  spec.path_file = std::string(CAMANIM_SOURCE_DIR) + "/paths/flythrough.json";
+  spec.width = 96;  // 6 x 4 tiles of 16 pixels
+  spec.height = 64;
+  spec.settings.integrator = Integrator::eyelight;
+  spec.threads = 1;  // the tiles run in order, so the count of checks below is exact
+  SceneLibrary library;
+  std::ostringstream log;
+  const ShotSession session(ShotPlan(spec), library, log);
+  FailingSink sink;
+  FrameSink* const sinks[] = {&sink};
+  ProgressReporter progress(3, log, true);  // a terminal: the open line is cleared before the error leaves
+  const int frames[] = {0, 1, 2};
+  REQUIRE_THROWS_WITH(render_sequence(session, frames, sinks, &progress, log), Catch::Contains("No space left"));
+  CHECK(sink.consumed == std::vector<int>{0});
+  // Frame 1 started (one check) and stopped at its first tile (the second), of 24.
+  CHECK(sink.checks_after_failure == 2);
+  CHECK(log.str().back() == '\r');  // the rewritten line was blanked, so the error starts a clean line
 }
 
 TEST_CASE("render job: recycled frames, reused writers and writer threads give the bytes of single frames",

@@ -38,21 +38,20 @@ class FramePool {
   std::shared_ptr<Shelf> shelf_ = std::make_shared<Shelf>();
 };
 
-}  // namespace
-
-SequenceReport render_sequence(const ShotSession& session, std::span<const int> frames,
-                               std::span<FrameSink* const> sinks, ProgressReporter* progress, std::ostream& log,
-                               const FrameGate& gate) {
-  SequenceReport report;
+void render_each(const ShotSession& session, std::span<const int> frames, std::span<FrameSink* const> sinks,
+                 ProgressReporter* progress, std::ostream& log, const FrameGate& gate, SequenceReport& report) {
   FramePool pool;
+  const auto check_sinks = [sinks] {
+    for (FrameSink* sink : sinks) sink->check();
+  };
   for (const int frame_number : frames) {
+    check_sinks();  // an earlier frame's failed write ends the run before another frame is claimed
     if (gate && !gate(frame_number)) continue;
     std::unique_ptr<RenderedFrame> rendered = pool.take();
-    TileProgress tiles;
-    if (progress)
-      tiles = [progress, index = report.frames_rendered, frame_number](int done, int total) {
-        progress->frame_progress(index, frame_number, done, total);
-      };
+    const TileProgress tiles = [progress, &check_sinks, index = report.frames_rendered, frame_number](int done, int total) {
+      check_sinks();  // ... or stops this frame at its next tile
+      if (progress) progress->frame_progress(index, frame_number, done, total);
+    };
     session.render(frame_number, *rendered, tiles);
     const FramePtr frame = pool.share(std::move(rendered));
     if (frame->stats.nonfinite_samples > 0)
@@ -65,6 +64,20 @@ SequenceReport render_sequence(const ShotSession& session, std::span<const int> 
     ++report.frames_rendered;
   }
   for (FrameSink* sink : sinks) sink->finish();
+}
+
+}  // namespace
+
+SequenceReport render_sequence(const ShotSession& session, std::span<const int> frames,
+                               std::span<FrameSink* const> sinks, ProgressReporter* progress, std::ostream& log,
+                               const FrameGate& gate) {
+  SequenceReport report;
+  try {
+    render_each(session, frames, sinks, progress, log, gate, report);
+  } catch (...) {
+    if (progress) progress->clear_line();  // the error starts its own line
+    throw;
+  }
   return report;
 }
 

@@ -25,6 +25,10 @@ class FrameSink {
   virtual void consume(const ShotSession& session, const FramePtr& frame) = 0;
   // After the last frame: completes pending work (and reports its errors).
   virtual void finish() {}
+  // Rethrows the failure of work this sink does in the background (a frame
+  // write), so that the frame being rendered stops at its next tile rather
+  // than the error surfacing a frame late. Called from render threads.
+  virtual void check() {}
 };
 
 struct SequenceReport {
@@ -38,7 +42,9 @@ using FrameGate = std::function<bool(int frame)>;
 
 // Renders `frames` in order (those `gate` lets through, when given), hands
 // each frame to every sink, reports progress (when given) and warns on `log`
-// about non-finite samples; then finishes every sink.
+// about non-finite samples; then finishes every sink. A sink's failure
+// (check()) stops the frame in progress; an open progress line is cleared
+// before any error leaves, so the error starts its own line.
 SequenceReport render_sequence(const ShotSession& session, std::span<const int> frames,
                                std::span<FrameSink* const> sinks, ProgressReporter* progress, std::ostream& log,
                                const FrameGate& gate = {});

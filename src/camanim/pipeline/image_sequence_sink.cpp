@@ -76,6 +76,7 @@ void ImageSequenceSink::consume(const ShotSession& session, const FramePtr& fram
     const std::lock_guard lock(seconds_mutex_);
     write_seconds_ += seconds;
   });
+  writes_.settle(1);
 }
 
 void ImageSequenceSink::finish() { writes_.finish(); }

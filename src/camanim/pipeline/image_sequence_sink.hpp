@@ -53,8 +53,12 @@ class ImageSequenceSink final : public FrameSink {
   // Waits for the writes in flight without reporting their errors (for destructors).
   void wait_for_write() noexcept { writes_.wait(); }
 
+  // Queues the frame's write, then waits for the writes before it: with one
+  // writer thread, the frames before this one are on disk when it returns, so
+  // a progress line never follows a frame whose write failed.
   void consume(const ShotSession& session, const FramePtr& frame) override;
   void finish() override;
+  void check() override { writes_.check(); }
 
   std::filesystem::path file_of(int frame) const;
   // Writing time summed over the frames written (on the writer threads).

@@ -33,6 +33,18 @@ void WriteQueue::push(Write write) {
   changed_.notify_all();
 }
 
+void WriteQueue::settle(int in_flight) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return error_ || static_cast<int>(queued_.size()) + running_ <= in_flight; });
+  rethrow_error_locked();
+}
+
+void WriteQueue::check() {
+  if (!failed_.load(std::memory_order_acquire)) return;
+  const std::lock_guard lock(mutex_);
+  rethrow_error_locked();
+}
+
 void WriteQueue::finish() {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return queued_.empty() && running_ == 0; });
@@ -65,6 +77,7 @@ void WriteQueue::serve() {
     --running_;
     if (failure && !error_) {
       error_ = failure;
+      failed_.store(true, std::memory_order_release);
       queued_.clear();  // a failed run writes nothing more
     }
     changed_.notify_all();

@@ -3,6 +3,7 @@
 // (its quantiser and buffers reused from frame to frame).
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -34,6 +35,13 @@ class WriteQueue {
   // this push (or the next) and finish() rethrow its exception, so a run
   // stops with that one error.
   void push(Write write);
+  // Waits until at most `in_flight` writes are queued or running (the newest
+  // ones); rethrows the first error. With one writer thread, `settle(1)` after
+  // a push means every earlier write is on disk.
+  void settle(int in_flight);
+  // Rethrows the first error, if a write failed; does not wait. Thread-safe and
+  // cheap (one atomic load while nothing failed), for render threads.
+  void check();
   // Waits until every queued write is done; rethrows the first error.
   void finish();
   // Waits until every queued write is done, without rethrowing (destructors).
@@ -53,6 +61,7 @@ class WriteQueue {
   int running_ = 0;
   bool stopping_ = false;
   std::exception_ptr error_;  // the first write's exception
+  std::atomic<bool> failed_{false};  // error_ is set
   std::vector<std::thread> threads_;
 };
 
