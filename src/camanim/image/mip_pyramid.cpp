@@ -38,30 +38,39 @@ struct FloatLevel {
   std::vector<float> rgba;
 };
 
-FloatLevel downsample(const FloatLevel& source) {
-  FloatLevel wide{std::max(1, source.width / 2), source.height, {}};
-  wide.rgba.assign(static_cast<std::size_t>(wide.width) * static_cast<std::size_t>(wide.height) * 4, 0.0f);
-  const auto x_taps = box_taps(source.width, wide.width);
-  for (int y = 0; y < source.height; ++y)
-    for (int x = 0; x < wide.width; ++x) {
-      float* out = &wide.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(wide.width) + static_cast<std::size_t>(x)) * 4];
-      for (const Tap& tap : x_taps[static_cast<std::size_t>(x)]) {
-        const float* in = &source.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(source.width) +
-                                        static_cast<std::size_t>(tap.source)) * 4];
-        for (int c = 0; c < 4; ++c) out[c] += tap.weight * in[c];
-      }
-    }
-  FloatLevel result{wide.width, std::max(1, source.height / 2), {}};
-  result.rgba.assign(static_cast<std::size_t>(result.width) * static_cast<std::size_t>(result.height) * 4, 0.0f);
-  const auto y_taps = box_taps(source.height, result.height);
-  const std::size_t row = static_cast<std::size_t>(result.width) * 4;
+// Halves a width x height image whose texel channel i of row y is row(y)[i]
+// (`Row` gives a row as floats, into a scratch buffer if it must convert).
+// The horizontal pass runs one source row at a time, into a row buffer, as
+// the vertical pass needs it: no half-width copy of the whole image is made,
+// and the sums are the same, in the same order, as filtering the whole image
+// horizontally first.
+template <typename Row>
+FloatLevel downsample(int width, int height, const Row& row) {
+  FloatLevel result{std::max(1, width / 2), std::max(1, height / 2), {}};
+  const std::size_t out_row = static_cast<std::size_t>(result.width) * 4;
+  result.rgba.assign(out_row * static_cast<std::size_t>(result.height), 0.0f);
+  const auto x_taps = box_taps(width, result.width);
+  const auto y_taps = box_taps(height, result.height);
+  std::vector<float> source_scratch, wide(out_row);
   for (int y = 0; y < result.height; ++y)
-    for (const Tap& tap : y_taps[static_cast<std::size_t>(y)]) {
-      float* out = &result.rgba[static_cast<std::size_t>(y) * row];
-      const float* in = &wide.rgba[static_cast<std::size_t>(tap.source) * row];
-      for (std::size_t i = 0; i < row; ++i) out[i] += tap.weight * in[i];
+    for (const Tap& y_tap : y_taps[static_cast<std::size_t>(y)]) {
+      const float* in = row(y_tap.source, source_scratch);
+      std::fill(wide.begin(), wide.end(), 0.0f);
+      for (int x = 0; x < result.width; ++x)
+        for (const Tap& tap : x_taps[static_cast<std::size_t>(x)])
+          for (int c = 0; c < 4; ++c)
+            wide[static_cast<std::size_t>(x) * 4 + static_cast<std::size_t>(c)] +=
+                tap.weight * in[static_cast<std::size_t>(tap.source) * 4 + static_cast<std::size_t>(c)];
+      float* out = &result.rgba[static_cast<std::size_t>(y) * out_row];
+      for (std::size_t i = 0; i < out_row; ++i) out[i] += y_tap.weight * wide[i];
     }
   return result;
+}
+
+FloatLevel downsample(const FloatLevel& source) {
+  const std::size_t row = static_cast<std::size_t>(source.width) * 4;
+  return downsample(source.width, source.height,
+                    [&](int y, std::vector<float>&) { return &source.rgba[static_cast<std::size_t>(y) * row]; });
 }
 
 std::uint8_t quantize(float value) {
@@ -81,13 +90,18 @@ MipPyramid::MipPyramid(const TextureImage& base, bool srgb) : base_(&base) {
   std::array<float, 256> decode{};
   for (int i = 0; i < 256; ++i)
     decode[static_cast<std::size_t>(i)] = srgb ? srgb_eotf(static_cast<float>(i) / 255.0f) : static_cast<float>(i) / 255.0f;
-  FloatLevel current{base.width, base.height, {}};
-  current.rgba.resize(base.rgba.size());
-  for (std::size_t i = 0; i < base.rgba.size(); ++i)
-    current.rgba[i] = i % 4 == 3 ? static_cast<float>(base.rgba[i]) / 255.0f : decode[base.rgba[i]];
+  // The base level is decoded to floats a row at a time as the first halving reads it.
+  const std::size_t base_row = static_cast<std::size_t>(base.width) * 4;
+  const auto decoded_row = [&](int y, std::vector<float>& scratch) {
+    scratch.resize(base_row);
+    const std::uint8_t* in = &base.rgba[static_cast<std::size_t>(y) * base_row];
+    for (std::size_t i = 0; i < base_row; ++i) scratch[i] = i % 4 == 3 ? static_cast<float>(in[i]) / 255.0f : decode[in[i]];
+    return static_cast<const float*>(scratch.data());
+  };
+  FloatLevel current;
   const int levels = mip_level_count(base.width, base.height);
   for (int k = 1; k < levels; ++k) {
-    current = downsample(current);
+    current = k == 1 ? downsample(base.width, base.height, decoded_row) : downsample(current);
     Level level{current.width, current.height, std::vector<std::uint8_t>(current.rgba.size())};
     for (std::size_t i = 0; i < current.rgba.size(); ++i) {
       const float value = current.rgba[i];
