@@ -72,6 +72,12 @@ struct Descriptor {
 
 }  // namespace
 
+bool path_is_inside(const std::filesystem::path& folder, const std::filesystem::path& file) {
+  const auto [end, ignored] = std::mismatch(folder.begin(), folder.end(), file.begin(), file.end());
+  (void)ignored;
+  return end == folder.end();
+}
+
 void require_regular_file(const fs::path& file, std::string_view what) {
   struct stat info {};
   if (::stat(file.c_str(), &info) != 0)

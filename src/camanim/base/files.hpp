@@ -24,6 +24,10 @@ std::string read_input_file(const std::filesystem::path& file, std::string_view 
 // Fails with InputError unless `file` is a regular file (following symlinks).
 void require_regular_file(const std::filesystem::path& file, std::string_view what);
 
+// Whether `file` lies in `folder` or below it, compared element by element
+// (both already canonical: ".." and symlinks resolved).
+bool path_is_inside(const std::filesystem::path& folder, const std::filesystem::path& file);
+
 // Files written under temporary names and renamed over their targets by
 // commit(), in the order they were added; the destructor deletes every
 // temporary not yet renamed, so an exception never leaves a partial file.

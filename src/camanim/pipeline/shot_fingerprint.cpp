@@ -1,11 +1,13 @@
 #include "camanim/pipeline/shot_fingerprint.hpp"
 
 #include <bit>
+#include <filesystem>
 
 #include "camanim/base/files.hpp"
 #include "camanim/base/hash.hpp"
 #include "camanim/base/text.hpp"
 #include "camanim/denoise/denoise.hpp"
+#include "camanim/scene/gltf_resources.hpp"
 
 namespace camanim {
 
@@ -35,6 +37,17 @@ std::string shot_content_hash(const ShotSpec& spec) {
   Hasher scene;
   scene.add_file(spec.scene_file);
   scene.add(std::to_string(spec.scene_index));
+  // A .gltf's .bin and textures decide the pixels as much as its JSON does.
+  // Only those the loader may read are read (the others make it refuse the scene).
+  std::error_code error;
+  const std::filesystem::path folder = std::filesystem::weakly_canonical(spec.scene_file, error).parent_path();
+  for (const std::filesystem::path& resource : gltf_external_resources(spec.scene_file)) {
+    scene.add(resource.lexically_relative(spec.scene_file.parent_path()).generic_string());  // not where the folder is
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(resource, error);
+    const bool allowed = !error && (spec.allow_outside_uris || path_is_inside(folder, resolved));
+    if (allowed && std::filesystem::is_regular_file(resolved, error)) scene.add_file(resolved);
+    else scene.add("(not read)");
+  }
   Hasher content;
   content.add(scene.hex());
   const EnvironmentSettings& environment = spec.settings.lighting.environment;
