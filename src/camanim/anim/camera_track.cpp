@@ -38,9 +38,8 @@ CameraTrack::CameraTrack(std::span<const CameraKey> keys, const TrackOptions& op
   const auto vfovs = gather<double>(keys, &CameraKey::vfov_degrees);
   const double period = options.period;
 
-  const auto mirror = [](const auto& a, const auto& b) { return 2.0 * a - b; };
-  positions_ = catmull_rom_segments(extend_keys<glm::dvec3>(times, positions, options.ends, period, mirror));
-  vfovs_ = catmull_rom_segments(extend_keys<double>(times, vfovs, options.ends, period, mirror));
+  positions_ = catmull_rom_segments(extend_keys<glm::dvec3>(times, positions, options.ends, period, ReflectPoint{}));
+  vfovs_ = catmull_rom_segments(extend_keys<double>(times, vfovs, options.ends, period, ReflectPoint{}));
   rotations_ = quaternion_segments(
       extend_keys<Quat>(times, rotations, options.ends, period, reflect_rotation),
       options.rotation_tangents);

@@ -68,8 +68,15 @@ struct ExtendedKeys {
   std::size_t segment_count() const { return values.size() - 3; }
 };
 
+// b mirrored across a, 2a - b: extend_keys' reflection for points and scalars
+// (rotations use their own, a b^-1 a).
+struct ReflectPoint {
+  template <class T>
+  T operator()(const T& a, const T& b) const { return 2.0 * a - b; }
+};
+
 // Adds the end condition's neighbours. `reflect(a, b)` mirrors b across a
-// (2a - b for vectors, a b^-1 a for rotations). `period` is used by loop only.
+// (ReflectPoint for vectors, a b^-1 a for rotations). `period` is used by loop only.
 template <class T, class Reflect>
 ExtendedKeys<T> extend_keys(std::span<const double> times, std::span<const T> values,
                             EndCondition ends, double period, Reflect reflect) {

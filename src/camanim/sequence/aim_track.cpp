@@ -22,8 +22,7 @@ std::vector<CubicSegment<T>> spline_through(const CameraPath& path, const std::v
     // A still's held key (track_keys adds it) repeats the only keyframe.
     values.push_back(member(path.keyframes[std::min(i, path.keyframes.size() - 1)]));
   }
-  const auto mirror = [](const T& a, const T& b) { return 2.0 * a - b; };
-  return catmull_rom_segments(extend_keys<T>(times, values, path.track.ends, path.track.period, mirror));
+  return catmull_rom_segments(extend_keys<T>(times, values, path.track.ends, path.track.period, ReflectPoint{}));
 }
 
 }  // namespace

@@ -34,9 +34,8 @@ LensTrack::LensTrack(const CameraPath& path) : focus_(path.focus) {
       }
     if (values.size() == 1) result.constant = values.front();
     if (values.size() < 2) return result;
-    const auto mirror = [](double a, double b) { return 2.0 * a - b; };
     result.segments = monotone_segments(
-        extend_keys<double>(times, values, lens_ends(path, values.size()), path.track.period, mirror));
+        extend_keys<double>(times, values, lens_ends(path, values.size()), path.track.period, ReflectPoint{}));
     return result;
   };
   focus_distance_ = channel(path.focus_distance, &PathKeyframe::focus_distance);
@@ -50,8 +49,8 @@ LensTrack::LensTrack(const CameraPath& path) : focus_(path.focus) {
       targets.push_back(*path.keyframes[std::min(i, path.keyframes.size() - 1)].look_at);
     }
     // The same Catmull-Rom spline through the targets as exact aiming's (sequence/aim_track.hpp).
-    const auto mirror = [](const glm::dvec3& a, const glm::dvec3& b) { return 2.0 * a - b; };
-    targets_ = catmull_rom_segments(extend_keys<glm::dvec3>(times, targets, path.track.ends, path.track.period, mirror));
+    targets_ =
+        catmull_rom_segments(extend_keys<glm::dvec3>(times, targets, path.track.ends, path.track.period, ReflectPoint{}));
   }
 }
 
