@@ -15,6 +15,7 @@ struct DenoiseOptions {
   DenoiseJob job;
   std::string tone_map = std::string(to_string(OutputSettings{}.tone_map));  // render's default
   std::string filter = std::string(to_string(denoise::SpatialFilter::nfor));
+  int nfor_passes = 2;
 };
 
 }  // namespace
@@ -41,6 +42,14 @@ void add_denoise_command(CLI::App& app, CommandAction& action) {
       ->capture_default_str();
   command->add_option("--nfor-bandwidth", settings.nfor.bandwidth, "NFOR: colour weight bandwidth k (larger = smoother)")
       ->check(CLI::Range(0.05, 16.0))
+      ->capture_default_str();
+  command->add_option("--nfor-wide-bandwidth", settings.nfor.wide_bandwidth,
+                      "NFOR: bandwidth of the second candidate, chosen per pixel by estimated error (0 = one candidate only)")
+      ->check(CLI::Range(0.0, 16.0))
+      ->capture_default_str();
+  command->add_option("--nfor-passes", o->nfor_passes,
+                      "NFOR: 2 refits with weights from the first pass's output (the default), 1 does not")
+      ->check(CLI::Range(1, 2))
       ->capture_default_str();
   command->add_option("--iterations", settings.spatial.iterations, "À-trous iterations (0 = no spatial filter)")
       ->check(CLI::Range(0, 8))
@@ -81,6 +90,7 @@ void add_denoise_command(CLI::App& app, CommandAction& action) {
     action = [o] {
       o->job.output.tone_map = *parse_tone_map(o->tone_map);
       o->job.settings.filter = *denoise::parse_spatial_filter(o->filter);
+      o->job.settings.nfor.second_pass = o->nfor_passes == 2;
       run_denoise_job(o->job, command_log(), log_is_terminal());
       return static_cast<int>(ExitCode::ok);
     };

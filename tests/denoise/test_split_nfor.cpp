@@ -122,3 +122,23 @@ TEST_CASE("denoise: NFOR and the split temporal pass give the same pixels on 1 a
   }
   CHECK(std::memcmp(results[0].rgba.data(), results[1].rgba.data(), results[0].rgba.size() * sizeof(float)) == 0);
 }
+
+TEST_CASE("denoise: NFOR's per-pixel bandwidth choice lowers the error of one bandwidth, the second pass keeps it", "[unit][denoise]") {
+  const FeatureFrame truth = synthetic_frame(48, 32, {0, 0, 0}, true, 0.0f, 4);
+  const HalfSignal noisy = noisy_halves(truth, 0.3f, 90);
+  NforSettings single;
+  single.wide_bandwidth = 0.0f;
+  single.second_pass = false;
+  NforSettings chosen = single;
+  chosen.wide_bandwidth = 1.0f;
+  const double before = mean_squared_error(noisy.mean(), truth.irradiance);
+  const double one = mean_squared_error(filter_nfor(truth, noisy, single), truth.irradiance);
+  const double two = mean_squared_error(filter_nfor(truth, noisy, chosen), truth.irradiance);
+  const double both = mean_squared_error(filter_nfor(truth, noisy, {}), truth.irradiance);
+  INFO("raw " << before << ", one bandwidth " << one << ", chosen " << two << ", two passes " << both);
+  CHECK(two < one);
+  // The second pass pays on rendered frames (docs/denoise.md); on this smooth wall
+  // it is neutral, so it is only held to the same factor.
+  CHECK(both < 1.1 * two);
+  CHECK(both < 0.1 * before);
+}

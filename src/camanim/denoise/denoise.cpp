@@ -16,7 +16,10 @@ std::string describe_denoise_settings(const DenoiseSettings& settings) {
   if (settings.filter == SpatialFilter::nfor)
     text.add("nfor_radius", std::to_string(settings.nfor.radius))
         .add("nfor_patch", std::to_string(settings.nfor.patch_radius))
-        .add("nfor_bandwidth", format_double(settings.nfor.bandwidth));
+        .add("nfor_bandwidth", format_double(settings.nfor.bandwidth))
+        .add("nfor_wide_bandwidth", format_double(settings.nfor.wide_bandwidth))
+        .add("nfor_selection_radius", std::to_string(settings.nfor.selection_radius))
+        .add("nfor_passes", settings.nfor.second_pass ? "2" : "1");
   text.add("iterations", std::to_string(s.iterations))
       .add("sigma_luminance", format_double(s.sigma_luminance))
       .add("sigma_normal", format_double(s.sigma_normal))

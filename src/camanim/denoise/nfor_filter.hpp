@@ -13,12 +13,24 @@
 //   w(p, q) = exp(-max(0, d2)),
 // and, as in NFOR, they are computed from the *other* half of the samples: half a
 // is fitted with weights from half b and b with weights from a, so the weights
-// never correlate with the noise they average; the result is the mean of the two
-// fits. Departures from the paper, for cost: no feature prefiltering (camanim's
-// depth and normal come from the pixel-centre ray and the albedo from 16
-// samples, so they are nearly noise free), one bandwidth k instead of a
-// per-pixel selection between two, and each pixel keeps only its own fit (not
-// the collaborative average of every window's fit).
+// never correlate with the noise they average.
+//
+// Bandwidth selection, as in NFOR: every fit is made with two bandwidths, k and
+// a wider one, and each pixel takes the candidate with the smaller estimated
+// error. The estimate comes from the halves: the fit f_a of half a against the
+// unfiltered half b, (f_a - b)^2 - var(b), estimates f_a's mean squared error
+// (b's noise is independent of a's); the same for f_b against a; (f_a - f_b)^2 / 2
+// estimates one fit's variance, half of which the mean of the two fits loses.
+// The estimates, relative to the candidate's value like the error measure of
+// docs/denoise.md, are averaged over a (2s+1)^2 neighbourhood before the choice.
+// A second pass (NFOR's) repeats the fits with weights computed on the first
+// pass's output, whose noise is a fraction of the halves', with its variance
+// estimated from the two filtered halves.
+//
+// Departures from the paper, for cost: no feature prefiltering (camanim's depth
+// and normal come from the pixel-centre ray and the albedo from 16 samples, so
+// they are nearly noise free), and each pixel keeps only its own fit (not the
+// collaborative average of every window's fit).
 // Pixels without a surface are fitted only with each other. Deterministic: every
 // output pixel is a fixed function of its inputs, whatever the thread count.
 #pragma once
@@ -35,7 +47,10 @@ namespace camanim::denoise {
 struct NforSettings {
   int radius = 7;          // window (2r+1)^2 pixels
   int patch_radius = 1;    // f: (2f+1)^2-pixel patches
-  float bandwidth = 0.5f;  // k; chosen by measured error (docs/denoise.md)
+  float bandwidth = 0.5f;  // k of the first candidate; chosen by measured error (docs/denoise.md)
+  float wide_bandwidth = 1.0f;  // k of the second candidate; 0 = one candidate only
+  int selection_radius = 3;     // s: error estimates averaged over (2s+1)^2 pixels
+  bool second_pass = true;      // refit with weights from the first pass's output
 };
 
 // The cross-filtered mean of `signal`'s two halves, guided by `frame`'s features.
