@@ -47,6 +47,10 @@ void add_denoise_command(CLI::App& app, CommandAction& action) {
                       "NFOR: bandwidth of the second candidate, chosen per pixel by estimated error (0 = one candidate only)")
       ->check(CLI::Range(0.0, 16.0))
       ->capture_default_str();
+  command->add_option("--nfor-stride", settings.nfor.stride,
+                      "NFOR: beyond the 7 x 7 core the window takes every S-th row and column (1 = the full window)")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
   command->add_option("--nfor-passes", o->nfor_passes,
                       "NFOR: 2 refits with weights from the first pass's output (the default), 1 does not")
       ->check(CLI::Range(1, 2))

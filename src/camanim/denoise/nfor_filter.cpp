@@ -136,8 +136,15 @@ PixelFits fit_pixel(const FeatureFrame& frame, const HalfSignal& signal, const s
   const float inverse_span = 1.0f / static_cast<float>(r + 1);
   std::array<std::array<NormalEquations, kMaxCandidates>, 2> systems;
   const std::array<const std::vector<glm::vec3>*, 2> targets{&signal.a, &signal.b};
+  const int stride = std::max(1, settings.stride), dense = settings.dense_radius;
+  const auto sparse_weight = static_cast<float>(stride * stride);
   for (int qy = std::max(0, y - r); qy <= std::min(height - 1, y + r); ++qy)
     for (int qx = std::max(0, x - r); qx <= std::min(width - 1, x + r); ++qx) {
+      const int dx = qx - x, dy = qy - y;
+      // Beyond the dense core only every stride-th row and column, each tap
+      // standing for stride^2 pixels.
+      const bool outer = std::max(std::abs(dx), std::abs(dy)) > dense;
+      if (outer && (dx % stride != 0 || dy % stride != 0)) continue;
       const auto q = static_cast<std::size_t>(qy * width + qx);
       if (frame.surface(q) != surface) continue;
       std::array<float, 2> distance{0.0f, 0.0f};
@@ -162,7 +169,7 @@ PixelFits fit_pixel(const FeatureFrame& frame, const HalfSignal& signal, const s
         for (std::size_t c = 0; c < static_cast<std::size_t>(candidates.count); ++c) {
           const float scaled = std::max(0.0f, distance[half] * candidates.inverse_k2[c]);
           if (scaled > kMaxDistance) continue;
-          systems[half][c].add(features, std::exp(-scaled), (*targets[half])[q]);
+          systems[half][c].add(features, std::exp(-scaled) * (outer ? sparse_weight : 1.0f), (*targets[half])[q]);
         }
     }
   PixelFits fits;

@@ -47,6 +47,11 @@ namespace camanim::denoise {
 struct NforSettings {
   int radius = 7;          // window (2r+1)^2 pixels
   int patch_radius = 1;    // f: (2f+1)^2-pixel patches
+  // Beyond a dense core of (2 dense_radius + 1)^2 pixels the window takes every
+  // stride-th row and column, each tap weighted for the stride^2 pixels it
+  // stands for (cost; stride 1 is the full window).
+  int dense_radius = 3;
+  int stride = 2;
   float bandwidth = 0.5f;  // k of the first candidate; chosen by measured error (docs/denoise.md)
   float wide_bandwidth = 1.0f;  // k of the second candidate; 0 = one candidate only
   int selection_radius = 3;     // s: error estimates averaged over (2s+1)^2 pixels
