@@ -45,8 +45,9 @@ struct DenoiseSettings {
   NforSettings nfor;
   // Without the split AOVs temporal.max_view_angle_degrees limits the reuse of the
   // colour. With them diffuse light is reused at any view angle and specular light
-  // within this angle; 0, the default (chosen by measured error), never reuses it.
-  float specular_view_angle_degrees = 0.0f;
+  // within this angle (0 never reuses it). 3 degrees, chosen by measured error
+  // (docs/denoise.md): 1 and 6 degrees were both worse.
+  float specular_view_angle_degrees = 3.0f;
   TemporalSettings temporal;
 };
 
