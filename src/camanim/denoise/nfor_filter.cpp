@@ -251,8 +251,12 @@ HalfSignal filter_pass(const FeatureFrame& frame, const HalfSignal& signal, cons
 std::vector<glm::vec3> filter_nfor(const FeatureFrame& frame, const HalfSignal& signal, const NforSettings& settings) {
   // Pass 1: each half weighted by the other.
   const Guide from_a{&signal.a, &signal.variance}, from_b{&signal.b, &signal.variance};
-  HalfSignal first = filter_pass(frame, signal, {from_b, from_a}, false, settings);
-  if (!settings.second_pass) return first.mean();
+  if (!settings.second_pass) return filter_pass(frame, signal, {from_b, from_a}, false, settings).mean();
+  // Before a second pass the first takes only the narrow bandwidth: the choice pays
+  // in the last pass (0.00862 against 0.00870 with it in both, at 86% of the cost).
+  NforSettings narrow = settings;
+  narrow.wide_bandwidth = 0.0f;
+  const HalfSignal first = filter_pass(frame, signal, {from_b, from_a}, false, narrow);
   // Pass 2: both halves weighted by the first pass's output; the variance of
   // its luminance is a quarter of the squared difference of the filtered halves.
   const std::vector<glm::vec3> guide = first.mean();

@@ -25,7 +25,8 @@
 // docs/denoise.md, are averaged over a (2s+1)^2 neighbourhood before the choice.
 // A second pass (NFOR's) repeats the fits with weights computed on the first
 // pass's output, whose noise is a fraction of the halves', with its variance
-// estimated from the two filtered halves.
+// estimated from the two filtered halves; then the first pass takes only the
+// narrow bandwidth and the choice is made in the second.
 //
 // Departures from the paper, for cost: no feature prefiltering (camanim's depth
 // and normal come from the pixel-centre ray and the albedo from 16 samples, so
