@@ -20,7 +20,8 @@ constexpr double kRidge = 1e-3;
 // exp(-9.2) < 1e-4: taps beyond this distance are left out.
 constexpr float kMaxDistance = 9.2f;
 // The second pass's guide variance is at least this fraction of a half's
-// (chosen by measured error: 0.00978 without, 0.00904 at 0.05, 0.00914 at 0.2).
+// (chosen by measured error, docs/denoise.md: 0.00823 without, 0.00748 at 0.05,
+// 0.00759 at 0.2).
 constexpr float kGuideVarianceFloor = 0.05f;
 
 using Features = std::array<float, kDims>;
@@ -253,7 +254,7 @@ std::vector<glm::vec3> filter_nfor(const FeatureFrame& frame, const HalfSignal& 
   const Guide from_a{&signal.a, &signal.variance}, from_b{&signal.b, &signal.variance};
   if (!settings.second_pass) return filter_pass(frame, signal, {from_b, from_a}, false, settings).mean();
   // Before a second pass the first takes only the narrow bandwidth: the choice pays
-  // in the last pass (0.00862 against 0.00870 with it in both, at 86% of the cost).
+  // in the last pass (0.00833 against 0.00841 with it in both, at 86% of the cost).
   NforSettings narrow = settings;
   narrow.wide_bandwidth = 0.0f;
   const HalfSignal first = filter_pass(frame, signal, {from_b, from_a}, false, narrow);
