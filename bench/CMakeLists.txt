@@ -31,3 +31,11 @@ if(CAMANIM_RENDERING)
   target_compile_features(frame_look PRIVATE cxx_std_20)
   target_link_libraries(frame_look PRIVATE camanim_core CLI11::CLI11 camanim_warnings)
 endif()
+
+# animation_cost: posing animated instances per frame against an eyelight frame (docs/rendering.md).
+if(CAMANIM_RENDERING)
+  add_executable(animation_cost ${CMAKE_CURRENT_LIST_DIR}/animation_cost.cpp)
+  target_compile_features(animation_cost PRIVATE cxx_std_20)
+  target_include_directories(animation_cost PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # scene/milk_truck.hpp
+  target_link_libraries(animation_cost PRIVATE camanim_core CLI11::CLI11 nlohmann_json::nlohmann_json camanim_warnings)
+endif()

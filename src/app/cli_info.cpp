@@ -80,6 +80,18 @@ nlohmann::json info_json(const Scene& scene) {
     cameras.push_back(std::move(entry));
   }
   out["camera_list"] = std::move(cameras);
+  nlohmann::json animations = nlohmann::json::array();
+  for (std::size_t a = 0; a < scene.animation.clips.size(); ++a) {
+    const AnimationClip& clip = scene.animation.clips[a];
+    animations.push_back({{"index", a},
+                          {"name", clip.name},
+                          {"node_channels", clip.channels.size()},
+                          {"weight_channels", clip.weight_channels},
+                          {"start", clip.start},
+                          {"end", clip.end}});
+  }
+  out["animations"] = std::move(animations);
+  out["not_played"] = scene.animation.unsupported;
   out["warnings"] = scene.warnings;
   return out;
 }
@@ -96,7 +108,16 @@ void print_info_text(const Scene& scene, std::ostream& out) {
       << "lights: " << scene.lights.size() << '\n'
       << "cameras: " << scene.cameras.size() << '\n'
       << "bounds: min " << vec_text(bounds.lower) << " max " << vec_text(bounds.upper) << " size "
-      << vec_text(bounds.upper - bounds.lower) << '\n';
+      << vec_text(bounds.upper - bounds.lower) << " (at rest)\n"
+      << "animations: " << scene.animation.clips.size() << '\n';
+  for (std::size_t a = 0; a < scene.animation.clips.size(); ++a) {
+    const AnimationClip& clip = scene.animation.clips[a];
+    out << "animation " << a << " \"" << clip.name << "\": " << count_of(clip.channels.size(), "node channel");
+    if (!clip.channels.empty()) out << ", " << format_double(clip.start) << " to " << format_double(clip.end) << " s";
+    if (clip.weight_channels > 0) out << ", " << count_of(clip.weight_channels, "morph-weight channel") << " (not played)";
+    out << '\n';
+  }
+  for (const std::string& line : scene.animation.unsupported) out << "not played: " << line << '\n';
   for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
     const SceneCamera& camera = scene.cameras[i];
     out << "camera " << i << " \"" << camera.name << "\" (node " << camera.node << "): ";

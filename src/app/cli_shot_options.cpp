@@ -140,6 +140,14 @@ void add_shot_options(CLI::App* command, ShotOptions& options) {
                       "Rolling shutter: rows open one after another over this fraction of the frame interval, the "
                       "top row first (0 = a global shutter, the default); combines with --shutter")
       ->check(CLI::Range(0.0, 1.0));
+  command->add_option("--animation", shot.animation,
+                      "The scene's node animation that plays: all (every animation at once, the default), none "
+                      "(the rest pose), or one animation's name or index; skins and morph targets never play")
+      ->capture_default_str();
+  command->add_option("--scene-time-offset", shot.scene_time_offset,
+                      "Seconds added to the path's time to get the scene animation's time (default 0: a path key at "
+                      "t = 2 s sees the scene at 2 s); under a shutter each camera sample sees the scene at its own time")
+      ->check(CLI::Range(-1e9, 1e9));
   command->add_option("--threads", shot.threads, "Worker threads (0 = all cores); never changes the pixels")
       ->check(CLI::Range(0, 4096))
       ->capture_default_str();

@@ -347,7 +347,7 @@ TEST_CASE("scene: broken assimp models are refused with one-line errors", "[unit
   }
 }
 
-TEST_CASE("scene: animations, skins and morph targets that camanim ignores are each named in one warning", "[unit]") {
+TEST_CASE("scene: skins and morph targets that camanim does not play are each named in one warning and listed", "[unit]") {
   const fs::path morph_cube = kAssimpModels / "glTF-Sample-Models" / "AnimatedMorphCube-glTF" / "AnimatedMorphCube.gltf";
   const fs::path skin = kAssimpModels / "simple_skin" / "simple_skin.gltf";
   if (!fs::exists(morph_cube) || !fs::exists(skin)) {
@@ -361,10 +361,15 @@ TEST_CASE("scene: animations, skins and morph targets that camanim ignores are e
     return count;
   };
   const Scene morphing = load_gltf(morph_cube);
-  CHECK(warnings_about(morphing, "1 animation moving the scene is ignored") == 1);
+  // The cube's one animation drives morph-target weights only: listed, warned once, not played.
+  CHECK(warnings_about(morphing, "morph-target weight channel") == 1);
   CHECK(warnings_about(morphing, "morph targets are ignored") == 1);
+  REQUIRE(morphing.animation.unsupported.size() == 1);
+  CHECK_FALSE(morphing.animation.moves_nodes());
   const Scene skinned = load_gltf(skin);
-  CHECK(warnings_about(skinned, "animation moving the scene is ignored") == 1);
-  CHECK(warnings_about(skinned, "skinning is ignored") == 1);
+  CHECK(warnings_about(skinned, "skinning is not supported") == 1);
+  CHECK(skinned.animation.unsupported.size() >= 1);
+  // Its joints' node animation plays (it moves no drawn instance: the skinned mesh stays in its bind pose).
+  CHECK(skinned.animation.moves_nodes());
   for (const std::string& warning : skinned.warnings) CHECK(warning.find('\n') == std::string::npos);
 }

@@ -1,13 +1,7 @@
 // A camera of a glTF scene and how an animation moves it: the camera node's
 // world transform with every ancestor's animated TRS, evaluated with each
-// sampler's own interpolation (glTF 2.0, section 3.11 and appendix C):
-//   STEP         the value of the last key at or before t;
-//   LINEAR       lerp for translation, scale and yfov; slerp (short arc) for rotation;
-//   CUBICSPLINE  Hermite: v(t) = (2s^3 - 3s^2 + 1) v_k + (s^3 - 2s^2 + s) h b_k
-//                        + (-2s^3 + 3s^2) v_k+1 + (s^3 - s^2) h a_k+1,
-//                s = (t - t_k) / h, h = t_k+1 - t_k, b_k the out-tangent of key k,
-//                a_k+1 the in-tangent of key k+1; rotations normalised afterwards.
-// Before the first key a sampler holds its first value, after the last its last.
+// sampler's own interpolation (anim/key_sampler.hpp: glTF 2.0, section 3.11 and
+// appendix C); rotations normalised afterwards.
 // yfov follows KHR_animation_pointer channels on /cameras/N/perspective/yfov.
 #pragma once
 
@@ -18,21 +12,10 @@
 #include <glm/glm.hpp>
 
 #include "camanim/anim/camera_track.hpp"
+#include "camanim/anim/key_sampler.hpp"
 #include "camanim/interchange/gltf_file.hpp"
 
 namespace camanim {
-
-enum class GltfInterpolation { step, linear, cubic_spline };
-
-struct GltfSampler {
-  std::vector<double> times;   // strictly increasing, seconds
-  std::vector<double> values;  // components per key (times 3 for cubic_spline: in-tangent, value, out-tangent)
-  int components = 1;
-  GltfInterpolation interpolation = GltfInterpolation::linear;
-};
-
-// Evaluates a sampler at t; `components` doubles (rotations normalised by the caller).
-std::vector<double> evaluate_sampler(const GltfSampler& sampler, double t, bool rotation);
 
 struct GltfCameraChoice {
   std::string camera;     // node or camera name, or a camera index; empty = the first camera node

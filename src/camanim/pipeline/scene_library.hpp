@@ -16,7 +16,9 @@ namespace camanim {
 
 struct LoadedScene {
   const Scene* scene = nullptr;
-  const RenderScene* render_scene = nullptr;
+  // Shared by the sessions of a run; a session poses its animated instances
+  // before each frame (RenderScene::pose), so sessions render one at a time.
+  RenderScene* render_scene = nullptr;
   // Hash of everything outside the settings that changes pixels: the scene
   // file's contents and the environment map's.
   std::string content_hash;

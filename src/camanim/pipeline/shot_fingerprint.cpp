@@ -61,6 +61,9 @@ std::string shot_settings_text(const ShotPlan& plan, std::string_view extra) {
   if (spec.batches > 1) text.add("batches", std::to_string(spec.batches));
   if (spec.denoise && spec.batches <= 1) text.append(denoise::describe_denoise_settings({}));
   text.append(describe_shutter(spec.shutter));  // empty without a shutter
+  // The scene's animation, when not the default (a scene without animation renders the same either way).
+  if (spec.animation != kDefaultAnimationChoice) text.add("animation", spec.animation);
+  if (spec.scene_time_offset != 0.0) text.add("scene_time_offset", format_double(spec.scene_time_offset));
   return text.append(extra).add("version", CAMANIM_VERSION).add("pixels", kPixelRevision).str();
 }
 

@@ -78,4 +78,13 @@ std::optional<CameraMotion> ShotPlan::motion(int frame, std::optional<double> fo
   });
 }
 
+ShotPlan::SceneWindow ShotPlan::scene_window(int frame) const {
+  const ShutterSettings& shutter = spec_.shutter;
+  const double instant = shot_->frame_time(frame) + spec_.scene_time_offset;
+  if (!shutter.active()) return {instant, instant, true};
+  const double interval = 1.0 / shot_->fps();
+  const double start = instant + shutter.window_start() * interval;
+  return {start, start + shutter.window() * interval, false};
+}
+
 }  // namespace camanim

@@ -40,6 +40,14 @@ class ShotPlan {
   // motion refers to this plan, which must outlive it.
   // `focus` replaces the lens's focus distance at every instant (focus "auto").
   std::optional<CameraMotion> motion(int frame, std::optional<double> focus = std::nullopt) const;
+  // The scene times a frame's exposure covers: ray time w in [0, 1] sees the
+  // scene at start + w * (end - start); without a shutter the frame's instant
+  // (start = end = path time + the spec's scene_time_offset).
+  struct SceneWindow {
+    double start = 0.0, end = 0.0;
+    bool instant = true;
+  };
+  SceneWindow scene_window(int frame) const;
 
  private:
   ShotSpec spec_;

@@ -1,6 +1,7 @@
 #include "camanim/pipeline/shot_session.hpp"
 
 #include "camanim/pipeline/shot_fingerprint.hpp"
+#include "camanim/base/text.hpp"
 #include "camanim/denoise/denoise.hpp"
 
 namespace camanim {
@@ -33,7 +34,36 @@ ShotSession::ShotSession(ShotPlan plan, SceneLibrary& library, std::ostream& log
     : plan_(std::move(plan)),
       thread_limit_(plan_.spec().threads),
       scene_(library.get(plan_.spec(), log)),
-      settings_(effective_render_settings(plan_.spec())) {}
+      settings_(effective_render_settings(plan_.spec())) {
+  const Scene& scene = *scene_.scene;
+  animator_ = std::make_unique<SceneAnimator>(scene, choose_clips(scene, plan_.spec().animation, plan_.spec().animation_source));
+  // Said once per shot: what an animation moves that camanim leaves at rest.
+  if (const std::size_t lights = animator_->animated_lights().size(); lights > 0)
+    log << "camanim: warning: " << scene.source << ": " << count_of(lights, "light") << " on animated nodes "
+        << (lights == 1 ? "stays" : "stay") << " where the scene places it at rest (lights do not follow animation)\n";
+  std::size_t emissive = 0;
+  for (int instance : animator_->animated_instances())
+    for (const MeshPrimitive& primitive : scene.meshes[static_cast<std::size_t>(scene.instances[static_cast<std::size_t>(instance)].mesh)].primitives) {
+      const Material& material = render_scene().geometry().material_of(primitive);
+      if (glm::dot(material.emissive_factor, glm::vec3(1.0f)) > 0.0f) {
+        ++emissive;
+        break;
+      }
+    }
+  if (emissive > 0)
+    log << "camanim: warning: " << scene.source << ": " << count_of(emissive, "emissive instance") << " on animated nodes "
+        << (emissive == 1 ? "lights" : "light") << " the scene from the rest pose (seen directly, it moves)\n";
+}
+
+void ShotSession::pose_scene(int frame, FrameStats* stats) const {
+  if (!scene_.render_scene->animatable()) return;
+  const ShotPlan::SceneWindow window = plan_.scene_window(frame);
+  const render::MotionUpdateStats update = scene_.render_scene->pose(*animator_, window.start, window.end, window.instant);
+  if (stats) {
+    stats->motion_seconds = update.seconds + update.evaluation_seconds;
+    stats->moved_instances = update.instances;
+  }
+}
 
 RenderedFrame ShotSession::render(int frame, std::uint64_t seed) const {
   RenderedFrame result;
@@ -45,6 +75,7 @@ void ShotSession::render(int frame, std::uint64_t seed, RenderedFrame& result, c
   result.frame = frame;
   result.stats = {};
   result.batches.clear();
+  pose_scene(frame, &result.stats);
   result.sample = plan_.shot().sample(frame);
   result.camera = shot_camera(plan_.path(), result.sample, plan_.width(), plan_.height());
   const std::optional<double> focus = auto_focus(result.camera);
@@ -90,6 +121,7 @@ void ShotSession::render(int frame, std::uint64_t seed, RenderedFrame& result, c
 }
 
 FrameBuffer ShotSession::render_view(const FrameCamera& camera, int frame) const {
+  pose_scene(frame);
   return render_frame(render_scene(), camera, settings_, frame);
 }
 
@@ -101,6 +133,7 @@ std::optional<double> ShotSession::auto_focus(const FrameCamera& camera) const {
 }
 
 glm::vec4 ShotSession::render_pixel(int frame, int x, int y) const {
+  pose_scene(frame);
   FrameCamera frame_camera = plan_.camera(frame);
   const std::optional<double> focus = auto_focus(frame_camera);
   if (focus) frame_camera.focus_distance = *focus;

@@ -53,7 +53,8 @@ class ShotSession {
     render(frame, settings_.seed, into, progress);
   }
   void render(int frame, std::uint64_t seed, RenderedFrame& into, const TileProgress& progress = {}) const;
-  // Renders another view (overviews, thumbnails) with the shot's settings; `frame` feeds the random streams.
+  // Renders another view (overviews, thumbnails) with the shot's settings; `frame` feeds the random
+  // streams and, in an animated scene, sets the scene's time (the frame's instant).
   FrameBuffer render_view(const FrameCamera& camera, int frame) const;
   // One pixel of `frame`, exactly as render() computes it (batches = 1).
   glm::vec4 render_pixel(int frame, int x, int y) const;
@@ -73,10 +74,14 @@ class ShotSession {
   // centre; nullopt for other focus modes and on a miss (the keyed focus stays).
   std::optional<double> auto_focus(const FrameCamera& camera) const;
 
+  // Poses the scene's animated instances over `frame`'s exposure (no-op without animation).
+  void pose_scene(int frame, FrameStats* stats = nullptr) const;
+
   ShotPlan plan_;
   ThreadLimit thread_limit_;
   LoadedScene scene_;
   RenderSettings settings_;
+  std::unique_ptr<SceneAnimator> animator_;  // the clips --animation chose
 };
 
 // Seed of batch k of a frame rendered with `seed` (a SplitMix64 mix, so batches

@@ -10,6 +10,7 @@
 #include "camanim/camera/shutter.hpp"
 #include "camanim/image/frame_output.hpp"
 #include "camanim/render/render_settings.hpp"
+#include "camanim/scene/scene_animation.hpp"
 
 namespace camanim {
 
@@ -28,6 +29,11 @@ struct ShotSpec {
   RenderSettings settings;
   // Motion blur and rolling shutter (--shutter, --rolling-shutter); inactive by default.
   ShutterSettings shutter;
+  // The scene's node animation (--animation: all, none, a clip's name or index)
+  // and where its clock sits: scene time = path time + scene_time_offset seconds.
+  std::string animation = kDefaultAnimationChoice;
+  double scene_time_offset = 0.0;
+  std::string animation_source = "--animation";
   OutputSettings output{.write_alpha = false};
   // Each frame is the mean of this many independent renders of spp / batches
   // samples (seeds from batch_seed()); regression tests compare their statistics.

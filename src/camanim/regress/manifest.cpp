@@ -16,12 +16,12 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::array<std::string_view, 3> kTopFields{"description", "defaults", "cases"};
-constexpr std::array<std::string_view, 31> kCaseFields{
+constexpr std::array<std::string_view, 33> kCaseFields{
     "name",        "description", "scene",     "path",         "frames",      "resolution", "integrator", "spp",
     "seed",        "max_bounces", "threads",   "scene_index",  "environment", "environment_intensity",
     "default_sun", "clamp",       "ao_distance", "tone_map",   "exposure",    "thresholds", "diff_scale",
     "reference",   "statistical", "poses", "adaptive", "noise_threshold", "min_spp",
-    "shutter",     "shutter_position", "shutter_curve", "rolling_shutter"};
+    "shutter",     "shutter_position", "shutter_curve", "rolling_shutter", "animation", "scene_time_offset"};
 constexpr std::array<std::string_view, 6> kThresholdFields{"fail", "fail_percent", "hard_fail", "warn", "warn_percent", "min_ssim"};
 constexpr std::array<std::string_view, 5> kStatisticalFields{"block", "batches", "alpha", "sigma_floor", "reference_seed"};
 constexpr std::array<std::string_view, 4> kPoseFields{"golden", "fps", "position_tolerance", "orientation_tolerance"};
@@ -115,6 +115,9 @@ void read_shot(const JsonObject& r, const fs::path& base, ShotSpec& shot) {
     shot.shutter.curve = *curve;
   }
   shot.shutter.rolling = r.number_or("rolling_shutter", defaults.shutter.rolling, 0.0, 1.0);
+  shot.animation = r.string_or("animation", defaults.animation);
+  shot.animation_source = r.file() + ": " + r.item("animation");
+  shot.scene_time_offset = r.number_or("scene_time_offset", defaults.scene_time_offset, -1e9, 1e9);
   shot.threads = r.integer_or("threads", defaults.threads, 0, 4096);
   shot.scene_index = r.integer_or("scene_index", defaults.scene_index, -1, 1 << 20);
   LightingSettings& lighting = settings.lighting;

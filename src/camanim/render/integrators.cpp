@@ -22,10 +22,10 @@ GltfBsdf bsdf_of(const SurfacePoint& surface) {
 }
 
 // Shadow-ray test towards a light sample; true when nothing blocks it.
-bool visible(const RenderScene& scene, const glm::vec3& origin, const LightSample& light, std::uint64_t& rays) {
+bool visible(const RenderScene& scene, const glm::vec3& origin, const LightSample& light, float time, std::uint64_t& rays) {
   ++rays;
   const float tfar = std::isinf(light.distance) ? kInfinity : light.distance * (1.0f - 1e-4f);
-  return !scene.tracer().occluded(origin, light.direction, 0.0f, tfar);
+  return !scene.tracer().occluded(origin, light.direction, 0.0f, tfar, time);
 }
 
 // The punctual lights sampled apart from sample_light(), each weighed by its
@@ -65,7 +65,7 @@ class ApartLights {
       if (glm::dot(sample.direction, surface.geometric_normal) <= 0.0f) return glm::vec3(0.0f);
       const ShadingBsdf::Evaluation evaluation = bsdf.evaluate(frame.to_local(sample.direction));
       const glm::vec3 f = evaluation.f_cos;
-      if (max_component(f * sample.contribution) <= 0.0f || !visible(scene_, origin, sample, rays)) return glm::vec3(0.0f);
+      if (max_component(f * sample.contribution) <= 0.0f || !visible(scene_, origin, sample, surface.time, rays)) return glm::vec3(0.0f);
       const float count = static_cast<float>(lights_.size());
       specular = (f - evaluation.diffuse_f_cos) * sample.contribution * count;
       return f * sample.contribution * count;
@@ -76,7 +76,7 @@ class ApartLights {
       const float weight = luminance(glm::max(unshadowed_[i], glm::vec3(0.0f)));
       if (weight <= 0.0f) continue;
       if (target < weight || i + 1 == lights_.size()) {
-        if (!visible(scene_, origin, samples_[i], rays)) return glm::vec3(0.0f);
+        if (!visible(scene_, origin, samples_[i], surface.time, rays)) return glm::vec3(0.0f);
         specular = unshadowed_specular_[i] * (total_ / weight);
         return unshadowed_[i] * (total_ / weight);
       }
@@ -106,7 +106,7 @@ glm::vec3 one_tree_light(const RenderScene& scene, const SurfacePoint& surface, 
     return glm::vec3(0.0f);
   const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sample.direction));
   const float weight = sample.delta ? 1.0f : power_heuristic(share * sample.pdf, f.pdf);
-  if (max_component(f.f_cos * sample.contribution) <= 0.0f || !visible(scene, origin, sample, rays)) return glm::vec3(0.0f);
+  if (max_component(f.f_cos * sample.contribution) <= 0.0f || !visible(scene, origin, sample, surface.time, rays)) return glm::vec3(0.0f);
   specular = (f.f_cos - f.diffuse_f_cos) * sample.contribution * (weight / share);
   return f.f_cos * sample.contribution * (weight / share);
 }
@@ -169,7 +169,7 @@ std::optional<SurfacePoint> first_surface(const RenderScene& scene, const Camera
                                           std::uint64_t& rays) {
   TraceHit hit;
   ++rays;
-  if (!scene.tracer().intersect(ray.origin, ray.direction, 0.0f, kInfinity, hit)) return std::nullopt;
+  if (!scene.tracer().intersect(ray.origin, ray.direction, 0.0f, kInfinity, hit, ray.time)) return std::nullopt;
   return resolve_surface(scene.geometry(), hit, ray.direction, footprint);
 }
 
@@ -224,7 +224,8 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
   for (int bounce = 0;; ++bounce) {
     TraceHit hit;
     ++rays;
-    if (!scene.tracer().intersect(origin, direction, 0.0f, kInfinity, hit)) {
+    // Every ray of the path at the camera sample's time, so that animated objects stay put along it.
+    if (!scene.tracer().intersect(origin, direction, 0.0f, kInfinity, hit, camera_ray.time)) {
       const glm::vec3 sky = environment.radiance(direction);
       const float weight = bounce == 0 || !environment.needs_light_sampling()
                                ? 1.0f
@@ -265,7 +266,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
       const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sky.direction));
       if (max_component(f.f_cos) > 0.0f && max_component(sky.radiance) > 0.0f) {
         ++rays;
-        if (!scene.tracer().occluded(point, sky.direction, 0.0f, kInfinity)) {
+        if (!scene.tracer().occluded(point, sky.direction, 0.0f, kInfinity, surface.time)) {
           const float weight = power_heuristic(sky.pdf, f.pdf);
           const glm::vec3 value = throughput * f.f_cos * sky.radiance / sky.pdf * weight;
           if (bounce == 0) add_split(value, 0, (f.f_cos - f.diffuse_f_cos) * sky.radiance / sky.pdf * weight);
@@ -320,7 +321,7 @@ RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& setti
   float visibility = 0.0f;
   if (glm::dot(direction, surface.geometric_normal) > 0.0f) {
     ++rays;
-    visibility = scene.tracer().occluded(point, direction, 0.0f, reach) ? 0.0f : 1.0f;
+    visibility = scene.tracer().occluded(point, direction, 0.0f, reach, surface.time) ? 0.0f : 1.0f;
   }
   result.radiance = glm::vec3(visibility);
   return result;

@@ -20,6 +20,7 @@ namespace camanim::render {
 struct CameraRay {
   glm::vec3 origin;
   glm::vec3 direction;  // unit
+  float time = 0.0f;    // in [0, 1] over the frame's exposure (the shutter window); 0 without one
 };
 
 struct RadianceResult {

@@ -1,5 +1,6 @@
 #include "camanim/render/pixel_kernel.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "camanim/render/renderer.hpp"
@@ -40,7 +41,11 @@ PixelKernel::PixelKernel(const RenderScene& scene, const FrameCamera& camera, co
       pinhole_(camera),
       simple_pinhole_(camera.projection == Projection::perspective && camera.aperture_radius <= 0.0),
       spread_(camera, footprint_scale(settings.samples_per_pixel())),
-      motion_(motion) {}
+      motion_(motion) {
+  // The frame's own instant within the window (where its header pose is).
+  if (motion_ && motion_->shutter().window() > 0.0)
+    frame_time_ = static_cast<float>(std::clamp(-motion_->shutter().window_start() / motion_->shutter().window(), 0.0, 1.0));
+}
 
 CameraRay PixelKernel::sample_ray(glm::dvec2 pixel, const SampleStream& rng, RayFootprint& footprint) const {
   if (!motion_) {
@@ -51,7 +56,8 @@ CameraRay PixelKernel::sample_ray(glm::dvec2 pixel, const SampleStream& rng, Ray
   // Rows of a rolling shutter open one after another: the sample's height on the film picks its row.
   const double w = motion_->window_fraction(rng.time(), pixel.y / camera_->height);
   const FrameCamera camera = motion_->camera_at(w);
-  const CameraRay ray = lens_camera_ray(camera, pixel, rng);
+  CameraRay ray = lens_camera_ray(camera, pixel, rng);
+  ray.time = static_cast<float>(w);  // Embree's ray time: animated instances move with the camera's clock
   footprint = CameraSpread(camera, footprint_scale(settings_->samples_per_pixel())).footprint(ray.direction);
   return ray;
 }

@@ -73,6 +73,8 @@ class PixelKernel {
   // double precision: still pinhole cameras keep the callers' float fast path).
   CameraRay sample_ray(glm::dvec2 pixel, const SampleStream& rng, RayFootprint& footprint) const;
   const RenderSettings& settings() const { return *settings_; }
+  // The ray time of the frame's own instant: 0 without motion, else its place in the shutter window.
+  float frame_time() const { return frame_time_; }
   int frame() const { return frame_; }
   const FastPinhole& pinhole() const { return pinhole_; }
   const FilterSampler& filter() const { return filter_; }
@@ -89,6 +91,7 @@ class PixelKernel {
   bool simple_pinhole_;
   CameraSpread spread_;
   const CameraMotion* motion_;
+  float frame_time_ = 0.0f;
 };
 
 // The camera ray through continuous pixel coordinates, through the thin lens

@@ -91,6 +91,7 @@ struct PendingRay {
   int lane;
   Target target;
   glm::vec3 value;
+  float time = 0.0f;  // the camera sample's ray time (animated instances)
 };
 
 // Traces rays 16 at a time; `use(ray, blocked_or_distance)` receives each result.
@@ -114,6 +115,7 @@ class PacketQueue {
         packet.dir_y[k] = active ? ray->direction.y : 0.0f;
         packet.dir_z[k] = active ? ray->direction.z : 1.0f;
         packet.tfar[k] = active ? ray->tfar : 0.0f;
+        packet.time[k] = active ? ray->time : 0.0f;
       }
       rays_ += count;
       if (closest_) {
@@ -215,6 +217,7 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
       packet.dir_y[k] = ray.direction.y;
       packet.dir_z[k] = ray.direction.z;
       packet.tfar[k] = kInfinity;
+      packet.time[k] = ray.time;
       samples[k * static_cast<std::size_t>(spp) + static_cast<std::size_t>(s)].direction = ray.direction;
       ++rays;
     }
@@ -360,7 +363,7 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
       const glm::vec3 ao_direction = frame.to_world(sample_cosine_hemisphere(rng.get_2d(Slot::occlusion)));
       if (glm::dot(ao_direction, surface.geometric_normal) > 0.0f)
         occlusion.push_back({point, ao_direction, reach, lane, group.principal ? Target::principal_occlusion : Target::fixed,
-                             ambient * members});
+                             ambient * members, surface.time});
       else if (!group.principal)
         pixel.fixed += ambient * members;  // the principal group's visibility stays 1
     }
@@ -372,7 +375,7 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
         if (max_component(f) > 0.0f) {
           const glm::vec3 value = filter_light ? f * sample.contribution / demodulate : f * sample.contribution * members;
           shadow.push_back({point, sample.direction, sample.distance * (1.0f - 1e-4f), lane,
-                            filter_light ? Target::principal_sampled : Target::fixed, value});
+                            filter_light ? Target::principal_sampled : Target::fixed, value, surface.time});
         }
       }
     }
@@ -420,7 +423,7 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
           for (const auto& [own_frame, own_bsdf] : member_bsdfs)
             value += glm::max(own_bsdf.evaluate(own_frame.to_local(towards[j].direction)).f_cos * towards[j].contribution, glm::vec3(0.0f));
       }
-      shadow.push_back({point, towards[j].direction, tfar, lane, Target::fixed, value});
+      shadow.push_back({point, towards[j].direction, tfar, lane, Target::fixed, value, surface.time});
     }
     if (!trace_light || !(weak_total > 0.0f)) continue;
     float target = own.get_1d(Slot::light_select) * weak_total;
@@ -430,8 +433,8 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
       if (target < weight || j + 1 == punctual.size()) {
         const float tfar = std::isinf(towards[j].distance) ? kInfinity : towards[j].distance * (1.0f - 1e-4f);
         const glm::vec3 value = unshadowed[j] * (weak_total / weight);
-        if (filter_light) shadow.push_back({point, towards[j].direction, tfar, lane, Target::principal_sampled, value / demodulate});
-        else shadow.push_back({point, towards[j].direction, tfar, lane, Target::fixed, value * members});
+        if (filter_light) shadow.push_back({point, towards[j].direction, tfar, lane, Target::principal_sampled, value / demodulate, surface.time});
+        else shadow.push_back({point, towards[j].direction, tfar, lane, Target::fixed, value * members, surface.time});
         break;
       }
       target -= weight;

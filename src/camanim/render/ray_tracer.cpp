@@ -44,7 +44,21 @@ void alpha_filter(const RTCFilterFunctionNArguments* args) {
   }
 }
 
-RTCRayHit make_rayhit(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar) {
+void set_time_steps(RTCGeometry instance, const std::vector<TransformStep>& steps) {
+  rtcSetGeometryTimeStepCount(instance, static_cast<unsigned>(steps.size()));
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const TransformStep& step = steps[k];
+    RTCQuaternionDecomposition qd;
+    rtcInitQuaternionDecomposition(&qd);
+    rtcQuaternionDecompositionSetScale(&qd, step.scale_shear[0][0], step.scale_shear[1][1], step.scale_shear[2][2]);
+    rtcQuaternionDecompositionSetSkew(&qd, step.scale_shear[1][0], step.scale_shear[2][0], step.scale_shear[2][1]);
+    rtcQuaternionDecompositionSetQuaternion(&qd, step.rotation.w, step.rotation.x, step.rotation.y, step.rotation.z);
+    rtcQuaternionDecompositionSetTranslation(&qd, step.translation.x, step.translation.y, step.translation.z);
+    rtcSetGeometryTransformQuaternion(instance, static_cast<unsigned>(k), &qd);
+  }
+}
+
+RTCRayHit make_rayhit(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar, float time) {
   RTCRayHit rayhit{};
   rayhit.ray.org_x = origin.x;
   rayhit.ray.org_y = origin.y;
@@ -54,6 +68,7 @@ RTCRayHit make_rayhit(const glm::vec3& origin, const glm::vec3& direction, float
   rayhit.ray.dir_z = direction.z;
   rayhit.ray.tnear = tnear;
   rayhit.ray.tfar = tfar;
+  rayhit.ray.time = time;
   rayhit.ray.mask = 0xffffffffu;
   rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
@@ -67,6 +82,7 @@ struct RayTracer::Impl {
   RTCScene top = nullptr;
   std::vector<RTCScene> mesh_scenes;  // per mesh; null when flattened
   std::vector<HitTarget> top_targets;  // by top-level geomID; primitive -1 for instance geometries
+  std::vector<std::pair<int, unsigned>> movable;  // (instance, top-level geomID) of each movable instance
   std::vector<std::unique_ptr<FilterData>> filter_data;
   std::mutex error_mutex;
   std::string first_error;
@@ -136,6 +152,11 @@ RayTracer::RayTracer(const SceneGeometry& geometry) : impl_(std::make_unique<Imp
   // through the shared edge of two triangles (found against Cycles on 2CylinderEngine).
   rtcSetSceneFlags(impl_->top, RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(impl_->top, RTC_BUILD_QUALITY_HIGH);
+  if (geometry.has_movable_instances()) {
+    // Rebuilt every frame: a faster build of the (small) top level over the best one.
+    rtcSetSceneFlags(impl_->top, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_DYNAMIC);
+    rtcSetSceneBuildQuality(impl_->top, RTC_BUILD_QUALITY_MEDIUM);
+  }
 
   impl_->mesh_scenes.assign(scene.meshes.size(), nullptr);
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
@@ -171,10 +192,15 @@ RayTracer::RayTracer(const SceneGeometry& geometry) : impl_(std::make_unique<Imp
     } else {
       RTCGeometry instance_geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_INSTANCE);
       rtcSetGeometryInstancedScene(instance_geometry, impl_->mesh_scenes[static_cast<std::size_t>(instance.mesh)]);
-      rtcSetGeometryTransform(instance_geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR,
-                              &instance.world_from_object[0][0]);
+      if (instance.movable) {
+        set_time_steps(instance_geometry, geometry.motion(static_cast<int>(i)));
+      } else {
+        rtcSetGeometryTransform(instance_geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR,
+                                &instance.world_from_object[0][0]);
+      }
       rtcCommitGeometry(instance_geometry);
       const unsigned id = rtcAttachGeometry(impl_->top, instance_geometry);
+      if (instance.movable) impl_->movable.emplace_back(static_cast<int>(i), id);
       rtcReleaseGeometry(instance_geometry);
       if (impl_->top_targets.size() <= id) impl_->top_targets.resize(id + 1);
       impl_->top_targets[id] = {static_cast<int>(i), -1};
@@ -188,16 +214,35 @@ RayTracer::RayTracer(const SceneGeometry& geometry) : impl_(std::make_unique<Imp
 
 RayTracer::~RayTracer() = default;
 
+MotionUpdateStats RayTracer::update_motion() {
+  const auto start = std::chrono::steady_clock::now();
+  MotionUpdateStats stats;
+  if (impl_->movable.empty()) return stats;
+  for (const auto& [instance, id] : impl_->movable) {
+    RTCGeometry instance_geometry = rtcGetGeometry(impl_->top, id);
+    const std::vector<TransformStep>& steps = geometry_->motion(instance);
+    set_time_steps(instance_geometry, steps);
+    rtcCommitGeometry(instance_geometry);
+    ++stats.instances;
+    stats.time_steps += steps.size();
+  }
+  rtcCommitScene(impl_->top);
+  impl_->check("moving the animated instances");
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return stats;
+}
+
 bool RayTracer::intersect(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar,
-                          TraceHit& hit) const {
+                          TraceHit& hit, float time) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRayHit rayhit = make_rayhit(origin, direction, tnear, tfar);
+  RTCRayHit rayhit = make_rayhit(origin, direction, tnear, tfar, time);
   rtcIntersect1(impl_->top, &context, &rayhit);
   if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   hit.t = rayhit.ray.tfar;
   hit.barycentric = {rayhit.hit.u, rayhit.hit.v};
   hit.triangle = rayhit.hit.primID;
+  hit.time = time;
   if (rayhit.hit.instID[0] != RTC_INVALID_GEOMETRY_ID) {
     hit.target = {impl_->top_targets[rayhit.hit.instID[0]].instance, static_cast<int>(rayhit.hit.geomID)};
   } else {
@@ -206,10 +251,10 @@ bool RayTracer::intersect(const glm::vec3& origin, const glm::vec3& direction, f
   return true;
 }
 
-bool RayTracer::occluded(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar) const {
+bool RayTracer::occluded(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar, float time) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRay ray = make_rayhit(origin, direction, tnear, tfar).ray;
+  RTCRay ray = make_rayhit(origin, direction, tnear, tfar, time).ray;
   rtcOccluded1(impl_->top, &context, &ray);
   return ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
 }
@@ -231,7 +276,7 @@ void RayTracer::intersect_packet(const RayPacket& rays, HitPacket& hits) const {
     packet.ray.dir_z[i] = rays.dir_z[k];
     packet.ray.tnear[i] = 0.0f;
     packet.ray.tfar[i] = rays.tfar[k];
-    packet.ray.time[i] = 0.0f;
+    packet.ray.time[i] = rays.time[k];
     packet.ray.mask[i] = 0xffffffffu;
     packet.ray.id[i] = static_cast<unsigned>(i);
     packet.ray.flags[i] = 0;
@@ -249,12 +294,13 @@ void RayTracer::intersect_packet(const RayPacket& rays, HitPacket& hits) const {
     hits.b1[k] = packet.hit.u[i];
     hits.b2[k] = packet.hit.v[i];
     hits.triangle[k] = packet.hit.primID[i];
+    hits.time[k] = rays.time[k];
     glm::vec3 normal(packet.hit.Ng_x[i], packet.hit.Ng_y[i], packet.hit.Ng_z[i]);
     if (packet.hit.instID[0][i] != RTC_INVALID_GEOMETRY_ID) {
       const int instance = impl_->top_targets[packet.hit.instID[0][i]].instance;
       hits.instance[k] = instance;
       hits.primitive[k] = static_cast<int>(packet.hit.geomID[i]);
-      normal = geometry_->instances()[static_cast<std::size_t>(instance)].normal_from_object * normal;
+      normal = geometry_->transform_at(instance, rays.time[k]).normal_from_object * normal;
     } else {
       const HitTarget& target = impl_->top_targets[packet.hit.geomID[i]];
       hits.instance[k] = target.instance;
@@ -282,7 +328,7 @@ void RayTracer::occluded_packet(const RayPacket& rays, std::array<bool, kPacketS
     packet.dir_z[i] = rays.dir_z[k];
     packet.tnear[i] = 0.0f;
     packet.tfar[i] = rays.tfar[k];
-    packet.time[i] = 0.0f;
+    packet.time[i] = rays.time[k];
     packet.mask[i] = 0xffffffffu;
     packet.id[i] = static_cast<unsigned>(i);
     packet.flags[i] = 0;

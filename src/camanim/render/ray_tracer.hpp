@@ -17,6 +17,7 @@ struct TraceHit {
   glm::vec2 barycentric{0.0f};  // (b1, b2): weights of vertices 1 and 2
   HitTarget target;
   std::uint32_t triangle = 0;
+  float time = 0.0f;  // the ray's time in [0, 1] over the frame's exposure (animated instances)
 };
 
 // Structure-of-arrays rays and hits for one packet.
@@ -24,6 +25,7 @@ inline constexpr int kPacketSize = 16;
 struct RayPacket {
   std::array<float, kPacketSize> org_x, org_y, org_z, dir_x, dir_y, dir_z, tfar;
   std::array<int, kPacketSize> valid;  // -1 active, 0 inactive (Embree's convention)
+  std::array<float, kPacketSize> time{};  // ray time in [0, 1] over the frame's exposure
 };
 struct HitPacket {
   std::array<float, kPacketSize> t, b1, b2;
@@ -31,11 +33,12 @@ struct HitPacket {
   std::array<int, kPacketSize> instance;  // -1 = miss
   std::array<int, kPacketSize> primitive;
   std::array<std::uint32_t, kPacketSize> triangle;
+  std::array<float, kPacketSize> time;
 
   bool hit(int lane) const { return instance[static_cast<std::size_t>(lane)] >= 0; }
   TraceHit trace_hit(int lane) const {
     const auto k = static_cast<std::size_t>(lane);
-    return {t[k], {b1[k], b2[k]}, {instance[k], primitive[k]}, triangle[k]};
+    return {t[k], {b1[k], b2[k]}, {instance[k], primitive[k]}, triangle[k], time[k]};
   }
 };
 
@@ -44,6 +47,13 @@ struct BuildStats {
   std::size_t triangles = 0;          // stored in BVHs
   std::size_t instanced_triangles = 0;  // as drawn
   std::size_t instanced_meshes = 0;
+};
+
+struct MotionUpdateStats {
+  double seconds = 0.0;          // setting the instances' time steps and committing the top-level BVH
+  double evaluation_seconds = 0.0;  // evaluating the animation and choosing the time steps
+  std::size_t instances = 0;     // moved
+  std::size_t time_steps = 0;    // over all moved instances
 };
 
 class RayTracer {
@@ -55,9 +65,15 @@ class RayTracer {
   RayTracer& operator=(const RayTracer&) = delete;
 
   // Closest hit in (tnear, tfar); alpha-masked and blended surfaces are filtered.
-  bool intersect(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar, TraceHit& hit) const;
+  // `time` in [0, 1] is the ray's time over the frame's exposure (animated instances).
+  bool intersect(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar, TraceHit& hit,
+                 float time = 0.0f) const;
   // Any hit in (tnear, tfar).
-  bool occluded(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar) const;
+  bool occluded(const glm::vec3& origin, const glm::vec3& direction, float tnear, float tfar, float time = 0.0f) const;
+
+  // Gives each movable instance the time steps of geometry().motion() and
+  // commits the top-level BVH (the meshes' BVHs stay). Not while a frame renders.
+  MotionUpdateStats update_motion();
   // Closest hits of a packet of coherent rays.
   void intersect_packet(const RayPacket& rays, HitPacket& hits) const;
   // Any hit in (0, tfar) for each active lane of a packet of coherent rays; inactive lanes report false.

@@ -36,6 +36,42 @@ RenderScene::RenderScene(const Scene& scene, const LightingSettings& lighting, F
   if (!(diagonal_ > 0.0f)) diagonal_ = 1.0f;
 }
 
+render::MotionUpdateStats RenderScene::pose(const SceneAnimator& animator, double start, double end, bool instant) {
+  if (!animatable()) return {};
+  PoseKey key{animator.clips(), start, instant ? start : end, instant};
+  if (pose_ && *pose_ == key) return {};
+  const auto posing = std::chrono::steady_clock::now();
+  if (mesh_bounds_.empty()) {
+    // Object-space bounds of each mesh: the corners the time steps' error is measured at.
+    mesh_bounds_.assign(scene_->meshes.size(), {glm::vec3(std::numeric_limits<float>::max()), glm::vec3(-std::numeric_limits<float>::max())});
+    for (std::size_t m = 0; m < scene_->meshes.size(); ++m)
+      for (const MeshPrimitive& primitive : scene_->meshes[m].primitives)
+        for (const glm::vec3& p : primitive.positions) {
+          mesh_bounds_[m].first = glm::min(mesh_bounds_[m].first, p);
+          mesh_bounds_[m].second = glm::max(mesh_bounds_[m].second, p);
+        }
+  }
+  for (std::size_t i = 0; i < geometry_.instances().size(); ++i) {
+    if (!geometry_.instances()[i].movable) continue;
+    const int instance = static_cast<int>(i);
+    const auto exact = [&](double w) {
+      const glm::dmat4 m = animator.world_from_object(instance, start + w * (key.end - start));
+      // An animation that throws geometry beyond float range (finite keys can) keeps the rest pose there.
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r)
+          if (!(std::abs(m[c][r]) <= 1e15)) return scene_->instances[i].world_from_object;
+      return m;
+    };
+    const auto& [lower, upper] = mesh_bounds_[static_cast<std::size_t>(scene_->instances[i].mesh)];
+    geometry_.set_motion(instance, render::instance_time_steps(exact, instant || !animator.animates(instance), lower, upper));
+  }
+  const double evaluation = std::chrono::duration<double>(std::chrono::steady_clock::now() - posing).count();
+  render::MotionUpdateStats stats = tracer_.update_motion();
+  stats.evaluation_seconds = evaluation;
+  pose_ = std::move(key);
+  return stats;
+}
+
 namespace {
 
 constexpr int kTileSize = 16;
@@ -83,6 +119,7 @@ void shade_eyelight_block(const render::PixelKernel& kernel, int x0, int y0, int
       packet.org_x[k] = ray.origin.x; packet.org_y[k] = ray.origin.y; packet.org_z[k] = ray.origin.z;
       packet.dir_x[k] = ray.direction.x; packet.dir_y[k] = ray.direction.y; packet.dir_z[k] = ray.direction.z;
       packet.tfar[k] = kInfinity;
+      packet.time[k] = ray.time;
       ++rays;
     }
     scene.tracer().intersect_packet(packet, hits);
@@ -113,7 +150,7 @@ void write_aovs(const render::PixelKernel& kernel, int x, int y, FrameBuffer& bu
   const glm::vec3 origin(ray.origin), direction(ray.direction);
   render::TraceHit hit;
   ++rays;
-  const bool found = scene.tracer().intersect(origin, direction, 0.0f, kInfinity, hit);
+  const bool found = scene.tracer().intersect(origin, direction, 0.0f, kInfinity, hit, kernel.frame_time());
   const std::size_t index = static_cast<std::size_t>(y) * static_cast<std::size_t>(buffer.width) + static_cast<std::size_t>(x);
   render::SurfacePoint surface;
   if (found) surface = render::resolve_surface(scene.geometry(), hit, direction, kernel.footprint(direction));
@@ -135,7 +172,7 @@ void write_aovs(const render::PixelKernel& kernel, int x, int y, FrameBuffer& bu
         const CameraRay sample = kernel.sample_ray({x + 0.5 + offset.x, y + 0.5 + offset.y}, rng, footprint);
         render::TraceHit sample_hit;
         ++rays;
-        if (scene.tracer().intersect(sample.origin, sample.direction, 0.0f, kInfinity, sample_hit))
+        if (scene.tracer().intersect(sample.origin, sample.direction, 0.0f, kInfinity, sample_hit, sample.time))
           a += render::resolve_surface(scene.geometry(), sample_hit, sample.direction, footprint).base_color;
       }
       a /= static_cast<float>(samples);

@@ -16,6 +16,7 @@
 #include "camanim/render/ray_tracer.hpp"
 #include "camanim/render/render_settings.hpp"
 #include "camanim/render/scene_geometry.hpp"
+#include "camanim/scene/scene_animation.hpp"
 
 namespace camanim {
 
@@ -32,6 +33,15 @@ class RenderScene {
   const render::RayTracer& tracer() const { return tracer_; }
   const render::LightSet& lights() const { return lights_; }
   const render::Environment& environment() const { return environment_; }
+
+  // Poses the animated instances over a frame's exposure: ray time w in [0, 1]
+  // sees `animator` at scene time start + w * (end - start) (one time step when
+  // `instant`, at `start`). Only instance transforms and the top-level BVH
+  // change; a pose equal to the current one costs nothing. Never while a frame
+  // renders. Returns what the update cost (zeros when nothing moved).
+  render::MotionUpdateStats pose(const SceneAnimator& animator, double start, double end, bool instant);
+  bool animatable() const { return geometry_.has_movable_instances(); }
+
   float diagonal() const { return diagonal_; }  // of the scene's bounding box, world units
 
  private:
@@ -41,12 +51,22 @@ class RenderScene {
   render::LightSet lights_;
   render::Environment environment_;
   float diagonal_ = 1.0f;
+  struct PoseKey {
+    std::vector<int> clips;
+    double start = 0.0, end = 0.0;
+    bool instant = true;
+    bool operator==(const PoseKey&) const = default;
+  };
+  std::optional<PoseKey> pose_;  // none: the rest pose
+  std::vector<std::pair<glm::vec3, glm::vec3>> mesh_bounds_;  // object space, filled by the first pose
 };
 
 struct FrameStats {
   double seconds = 0.0;
   std::uint64_t rays = 0;             // all rays traced: camera, shadow and bounce
   std::uint64_t nonfinite_samples = 0;  // NaN or infinite samples, zeroed
+  double motion_seconds = 0.0;  // posing the animated instances before the frame (ShotSession)
+  std::size_t moved_instances = 0;
 };
 
 // Told as tiles finish: tiles done so far and the frame's total. Called from

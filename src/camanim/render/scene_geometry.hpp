@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "camanim/render/instance_motion.hpp"
 #include "camanim/render/texture_sampler.hpp"
 #include "camanim/scene/scene.hpp"
 
@@ -21,6 +22,15 @@ struct InstanceShading {
   glm::mat4 world_from_object{1.0f};
   glm::mat3 normal_from_object{1.0f};  // inverse transpose: keeps normals outward even when mirrored
   bool flattened = false;              // its triangles are stored in world space in the top-level BVH
+  // Some animation of the file moves it: always an Embree instance, whose
+  // transform the frame's motion (SceneGeometry::motion) replaces.
+  bool movable = false;
+};
+
+// An instance's transforms at one ray time.
+struct InstanceTransform {
+  glm::mat4 world_from_object{1.0f};
+  glm::mat3 normal_from_object{1.0f};
 };
 
 // A hit resolved to scene data.
@@ -42,6 +52,19 @@ class SceneGeometry {
   static constexpr std::size_t kSmallMesh = 4096;
   static constexpr std::size_t kFlattenBudget = 4'000'000;
 
+  // The instance's transforms at ray time `time` in [0, 1] over the frame's
+  // exposure: the stored ones for instances that do not move, else the frame's motion.
+  InstanceTransform transform_at(int instance, float time) const {
+    const InstanceShading& shading = instances_[static_cast<std::size_t>(instance)];
+    if (!shading.movable) return {shading.world_from_object, shading.normal_from_object};
+    return moving_transform(instance, time);
+  }
+  bool has_movable_instances() const { return movable_count_ > 0; }
+  // The time steps of a movable instance over the frame's exposure (set before
+  // each frame renders, never while one does); its rest pose until then.
+  const std::vector<TransformStep>& motion(int instance) const { return motion_[static_cast<std::size_t>(instance)]; }
+  void set_motion(int instance, std::vector<TransformStep> steps) { motion_[static_cast<std::size_t>(instance)] = std::move(steps); }
+
   const MeshPrimitive& primitive(const HitTarget& target) const;
   const Material& material(const HitTarget& target) const;  // the glTF default material when none
   const Material& material_of(const MeshPrimitive& primitive) const;
@@ -49,7 +72,11 @@ class SceneGeometry {
  private:
   const Scene* scene_;
   std::vector<InstanceShading> instances_;
+  InstanceTransform moving_transform(int instance, float time) const;
+
   std::vector<bool> instanced_;
+  std::vector<std::vector<TransformStep>> motion_;  // per instance; empty unless movable
+  std::size_t movable_count_ = 0;
   Material default_material_;
   TextureSet textures_;
 };

@@ -84,7 +84,8 @@ float hash_to_unit(float a, float b, float c, std::uint32_t d) {
 SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction,
                              const RayFootprint& footprint) {
   const TextureSet& textures = geometry.textures();
-  const InstanceShading& instance = geometry.instances()[static_cast<std::size_t>(hit.target.instance)];
+  // At the hit's time: an animated instance shades where the ray found it.
+  const InstanceTransform instance = geometry.transform_at(hit.target.instance, hit.time);
   const MeshPrimitive& primitive = geometry.primitive(hit.target);
   const Material& material = geometry.material_of(primitive);
   const glm::vec2 b = hit.barycentric;
@@ -95,6 +96,7 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
 
   SurfacePoint surface;
   surface.material = &material;
+  surface.time = hit.time;
   const glm::vec3 object_position = (1.0f - b.x - b.y) * p0 + b.x * p1 + b.y * p2;
   surface.position = glm::vec3(instance.world_from_object * glm::vec4(object_position, 1.0f));
   glm::vec3 ng = instance.normal_from_object * glm::cross(p1 - p0, p2 - p0);

@@ -24,6 +24,7 @@ struct SurfacePoint {
   glm::vec3 geometric_normal{0.0f, 0.0f, 1.0f};  // unit, on the side the ray came from
   glm::vec3 shading_normal{0.0f, 0.0f, 1.0f};    // unit, interpolated and normal-mapped, same side
   bool front_face = true;  // the ray hit the side the glTF winding calls front
+  float time = 0.0f;       // the ray's time over the exposure: rays leaving this point keep it
   TexCoords texcoords;
   const Material* material = nullptr;
   // The material at this point (linear values).

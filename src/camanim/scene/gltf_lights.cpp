@@ -15,6 +15,7 @@ void add_light(LoadContext& context, int node_index, const glm::dmat4& world_fro
   const tinygltf::Light& light = context.model.lights[std::size_t(*light_index)];
   const std::string light_item = "extensions.KHR_lights_punctual.lights[" + std::to_string(*light_index) + "]";
   PunctualLight out;
+  out.node = node_index;
   out.name = light.name;
   if (light.type == "directional") {
     out.type = LightType::directional;

@@ -12,6 +12,7 @@
 #include "camanim/base/errors.hpp"
 #include "camanim/base/files.hpp"
 #include "camanim/base/text.hpp"
+#include "camanim/scene/gltf_animations.hpp"
 #include "camanim/scene/gltf_context.hpp"
 #include "camanim/scene/gltf_document.hpp"
 #include "camanim/scene/gltf_materials.hpp"
@@ -143,23 +144,6 @@ bool has_visible_triangle(const Scene& scene) {
   return false;
 }
 
-// Animations with a channel on a node other than a bare camera (a leaf holding
-// only a camera): those move what is rendered. Camera animations are `path import`'s.
-std::size_t animations_moving_the_scene(const tinygltf::Model& model) {
-  const auto bare_camera = [&](int index) {
-    if (index < 0 || static_cast<std::size_t>(index) >= model.nodes.size()) return false;
-    const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(index)];
-    return node.camera >= 0 && node.mesh < 0 && node.children.empty();
-  };
-  std::size_t moving = 0;
-  for (const tinygltf::Animation& animation : model.animations) {
-    const bool moves = std::any_of(animation.channels.begin(), animation.channels.end(),
-                                   [&](const tinygltf::AnimationChannel& channel) { return !bare_camera(channel.target_node); });
-    moving += moves ? 1 : 0;
-  }
-  return moving;
-}
-
 Scene convert_model(const tinygltf::Model& model, const std::string& file, const GltfLoadOptions& options) {
   gltf::LoadContext context{model, file, options, Scene{}};
   context.scene.source = context.file;
@@ -170,10 +154,10 @@ Scene convert_model(const tinygltf::Model& model, const std::string& file, const
   gltf::MeshConverter meshes(context);
   gltf::walk_nodes(context, meshes, scene_index);
   meshes.warn_skipped_primitives();
-  if (!model.skins.empty()) context.warn("skins", "skinning is ignored; meshes are used in their bind pose");
-  if (const std::size_t moving = animations_moving_the_scene(model); moving > 0)
-    context.warn("animations", count_of(moving, "animation") + " moving the scene " + (moving == 1 ? "is" : "are") +
-                                   " ignored: nodes render in their rest pose (scene animation is not supported yet)");
+  gltf::convert_animations(context, meshes.accessors());
+  // Node TRS animation plays (scene/scene_animation.hpp); what does not is said once here.
+  for (const std::string& line : context.scene.animation.unsupported)
+    context.warn(line.rfind("animation", 0) == 0 ? "animations" : "skins", line);
   if (context.scene.instanced_triangle_count() == 0) {
     context.fail(gltf::indexed("scenes", std::size_t(scene_index)),
                  "no triangle mesh is reachable from this scene");

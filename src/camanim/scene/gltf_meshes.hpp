@@ -22,6 +22,8 @@ class MeshConverter {
   int convert_mesh(int mesh_index);
   // The one summary warning for the primitives skipped as not triangles, if any.
   void warn_skipped_primitives();
+  // The load's accessor reader (one decoded-bytes budget per load).
+  AccessorReader& accessors() { return accessors_; }
 
  private:
   bool convert_primitive(int mesh_index, int primitive_index, MeshPrimitive& out);

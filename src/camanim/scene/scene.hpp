@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "camanim/image/texture_image.hpp"
+#include "camanim/scene/scene_animation.hpp"
 
 namespace camanim {
 
@@ -106,6 +107,7 @@ struct PunctualLight {
   float outer_cone_angle = 0.7853981633974483f;
   glm::dvec3 position{0.0};
   glm::dvec3 direction{0.0, 0.0, -1.0};  // unit, the way the light shines
+  int node = -1;  // glTF node index
 };
 
 // A glTF camera placed by its node; usable as a preview viewpoint or keyframe.
@@ -139,7 +141,8 @@ struct Scene {
   std::vector<MeshInstance> instances;
   std::vector<PunctualLight> lights;
   std::vector<SceneCamera> cameras;
-  Bounds world_bounds;  // over all instanced geometry
+  SceneAnimation animation;  // node animation; instances are placed at rest
+  Bounds world_bounds;  // over all instanced geometry, at rest
   std::vector<std::string> warnings;
 
   std::size_t instanced_triangle_count() const;  // sum over instances
