@@ -113,7 +113,7 @@ void measure(const Scene& scene, const glm::dvec3& eye, const glm::dvec3& target
   std::printf("pose_shutter_seconds %.6f\n", shutter / n);
   std::printf("pose_shutter_evaluation_seconds %.6f\n", evaluation / n);
   std::printf("pose_shutter_update_commit_seconds %.6f\n", commit / n);
-  std::printf("time_steps_per_instance %.2f\n", static_cast<double>(steps) / n / std::max<std::size_t>(1, animator.animated_instances().size()));
+  std::printf("time_steps_per_instance %.2f\n", static_cast<double>(steps) / n / static_cast<double>(std::max<std::size_t>(1, animator.animated_instances().size())));
   std::printf("eyelight_640x360_seconds %.6f\n", render / n);
   std::printf("shutter_pose_over_eyelight_frame %.4f\n", shutter / render);
   std::printf("load_average %.2f\n", load_average());

@@ -30,9 +30,11 @@ inline GltfBuilder glowing_box_gltf(const glm::vec3& lower, const glm::vec3& upp
   builder.root["accessors"][position]["min"] = {lower.x, lower.y, lower.z};
   builder.root["accessors"][position]["max"] = {upper.x, upper.y, upper.z};
   const int normal = builder.accessor(normals, "VEC3", 3);
-  builder.root["materials"] = {{{"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 0, 1}}, {"metallicFactor", 0}}},
-                                {"emissiveFactor", {1, 1, 1}}}};
-  builder.root["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", position}, {"NORMAL", normal}}}, {"material", 0}}}}}}};
+  const nlohmann::json glowing_material = {{"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 0, 1}}, {"metallicFactor", 0}}},
+                                           {"emissiveFactor", {1, 1, 1}}};
+  builder.root["materials"] = nlohmann::json::array({glowing_material});
+  nlohmann::json primitive = {{"attributes", {{"POSITION", position}, {"NORMAL", normal}}}, {"material", 0}};
+  builder.root["meshes"] = nlohmann::json::array({{{"primitives", nlohmann::json::array({primitive})}}});
   builder.node({{"mesh", 0}, {"translation", {translation.x, translation.y, translation.z}}}, true);
   return builder;
 }
