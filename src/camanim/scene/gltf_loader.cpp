@@ -52,12 +52,6 @@ struct ResourceRoot {
   bool allow_outside = false;
 };
 
-bool inside(const std::filesystem::path& folder, const std::filesystem::path& file) {
-  const auto [end, ignored] = std::mismatch(folder.begin(), folder.end(), file.begin(), file.end());
-  (void)ignored;
-  return end == folder.end();
-}
-
 // tinygltf looks resources up in the base directory and then in ".": only
 // absolute candidates (the base directory is made absolute) are allowed, so a
 // resource never resolves against the current directory. A file outside the
@@ -77,7 +71,7 @@ bool fs_read_whole_file(std::vector<unsigned char>* out, std::string* err,
   const auto* root = static_cast<const ResourceRoot*>(user_data);
   std::error_code ec;
   const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, ec);
-  if (root != nullptr && !root->allow_outside && (ec || !inside(root->folder, resolved))) {
+  if (root != nullptr && !root->allow_outside && (ec || !path_is_inside(root->folder, resolved))) {
     // The message names the resource only: its contents are never quoted.
     if (err) *err += "resolves outside the scene's folder (" + resolved.string() + "); use --allow-outside-uris";
     return false;
