@@ -2,6 +2,13 @@
 set(cli_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(run_cli ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 
+# Tests that read what another test wrote: ctest runs the writer first, also
+# when only the reader is selected (-R), and skips the reader if it failed.
+function(tests_need writer)
+  set_property(TEST ${writer} APPEND PROPERTY FIXTURES_SETUP "${writer}")
+  set_property(TEST ${ARGN} APPEND PROPERTY FIXTURES_REQUIRED "${writer}")
+endfunction()
+
 # cli_test(NAME CODE [STDERR re] [STDOUT re] [EXPECTED file] [ONE_LINE] [EMPTY_STDERR] ARGS ...)
 function(cli_test name code)
   cmake_parse_arguments(PARSE_ARGV 2 arg "ONE_LINE;EMPTY_STDERR" "STDERR;STDOUT;EXPECTED" "ARGS")
@@ -164,7 +171,7 @@ if(CAMANIM_RENDERING)
     cli_test(render_draco 2 ONE_LINE STDERR "extensionsRequired/0: Draco mesh compression \\(KHR_draco_mesh_compression\\) is not supported"
              ARGS render ${assimp_models}/draco/2CylinderEngine.gltf paths/orbit.json -o "${render_out}/d_####.png")
   endif()
-  set_tests_properties(cli.render_exr_aovs cli.render_pixel PROPERTIES DEPENDS cli.render_small)
+  tests_need(cli.render_small cli.render_exr_aovs cli.render_pixel)
 
   # Denoising (docs/denoise.md): three tiny path-traced frames with the features, then the pass.
   set(denoise_out ${CMAKE_CURRENT_BINARY_DIR}/denoise_out)
@@ -181,9 +188,9 @@ if(CAMANIM_RENDERING)
            "${render_out}/frame_####.png" --frames 5 -o "${denoise_out}/y_####.png")
   cli_test(render_denoise 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb paths/flythrough.json
            -o "${denoise_out}/spatial_####.png" --frames 5 --resolution 32x18 --integrator path --spp 4 --denoise --overwrite)
-  set_tests_properties(cli.denoise_temporal PROPERTIES DEPENDS cli.denoise_render_features)
-  set_tests_properties(cli.denoise_refuses_existing PROPERTIES DEPENDS cli.denoise_temporal)
-  set_tests_properties(cli.denoise_not_exr PROPERTIES DEPENDS cli.render_small)
+  tests_need(cli.denoise_render_features cli.denoise_temporal)
+  tests_need(cli.denoise_temporal cli.denoise_refuses_existing)
+  tests_need(cli.render_small cli.denoise_not_exr)
 endif()
 
 # The JSON Schema in docs/ agrees with camanim's validation (python3-jsonschema).
@@ -269,7 +276,7 @@ cli_test(path_import_stored 0 STDERR "stored by `path export`" ARGS path import 
          -o ${interop_out}/example_back.json --overwrite)
 cli_test(path_import_resampled 0 STDERR "sampled at every frame at 4 fps" ARGS path import ${interop_out}/example.gltf
          -o ${interop_out}/example_resampled.json --resample --fps 4 --overwrite)
-set_tests_properties(cli.path_import_stored cli.path_import_resampled PROPERTIES DEPENDS cli.path_export_gltf)
+tests_need(cli.path_export_gltf cli.path_import_stored cli.path_import_resampled)
 cli_test(path_import_still 0 STDERR "entrance_camera, not animated: a still shot" ARGS path import scenes/colonnade.glb
          -o ${interop_out}/entrance.json --overwrite)
 cli_test(path_import_unknown_camera 2 ONE_LINE STDERR "colonnade.glb: --camera: no camera node 'nobody'" ARGS path import
@@ -303,7 +310,7 @@ if(CAMANIM_RENDERING)
   # The imported scene camera renders.
   cli_test(render_imported_camera 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb ${interop_out}/entrance.json
            -o "${interop_out}/entrance_####.png" --frames 0 --resolution 64x36 --integrator eyelight --overwrite)
-  set_tests_properties(cli.render_imported_camera PROPERTIES DEPENDS cli.path_import_still)
+  tests_need(cli.path_import_still cli.render_imported_camera)
   cli_test(render_scene_camera 0 STDERR "1 frame in" ARGS render scenes/colonnade.glb --camera entrance_camera
            -o "${interop_out}/scene_camera_####.png" --frames 0 --resolution 64x36 --integrator eyelight --overwrite)
   # An animated camera of a glTF file (the fly-through exported into a copy of the colonnade) renders.
@@ -312,7 +319,7 @@ if(CAMANIM_RENDERING)
   cli_test(render_animated_scene_camera 0 STDERR "2 frames in" ARGS render ${interop_out}/colonnade_camera.glb
            --camera "camanim camera" -o "${interop_out}/animated_####.png" --frames 0,100 --resolution 64x36
            --integrator eyelight --overwrite)
-  set_tests_properties(cli.render_animated_scene_camera PROPERTIES DEPENDS cli.path_export_scene)
+  tests_need(cli.path_export_scene cli.render_animated_scene_camera)
   cli_test(render_scene_camera_unknown 2 ONE_LINE STDERR "colonnade.glb: --camera: no camera node 'left'" ARGS render
            scenes/colonnade.glb --camera left -o "${interop_out}/scene_camera_####.png")
   cli_test(render_path_and_camera 2 ONE_LINE STDERR "PATH: give a path file or --camera" ARGS render
