@@ -19,11 +19,6 @@ glm::vec2 scale_rotate(const UvTransform& t, glm::vec2 uv) {
   return {c * uv.x + s * uv.y, -s * uv.x + c * uv.y};  // glTF's rotation matrix
 }
 
-bool has_texture(const Material& material) {
-  return material.base_color_texture.present() || material.metallic_roughness_texture.present() ||
-         material.normal_texture.present() || material.emissive_texture.present() || material.occlusion_texture.present();
-}
-
 template <class T>
 T interpolate(const std::vector<T>& values, const MeshPrimitive& primitive, std::uint32_t triangle, glm::vec2 b) {
   const std::size_t base = static_cast<std::size_t>(triangle) * 3;
@@ -33,9 +28,8 @@ T interpolate(const std::vector<T>& values, const MeshPrimitive& primitive, std:
   return (1.0f - b.x - b.y) * v0 + b.x * v1 + b.y * v2;
 }
 
-}  // namespace
-
-glm::vec4 sample_texture(const TextureSet& textures, const TextureRef& ref, const TexCoords& coords, bool srgb) {
+// Where `ref` looks up at `coords`: its TEXCOORD set through its KHR_texture_transform.
+TexelPlan plan_lookup(const TextureSet& textures, const TextureRef& ref, const TexCoords& coords) {
   glm::vec2 uv = ref.texcoord == 1 ? coords.uv1 : coords.uv0;
   UvFootprint footprint = ref.texcoord == 1 ? coords.footprint1 : coords.footprint0;
   if (ref.transform) {
@@ -43,7 +37,38 @@ glm::vec4 sample_texture(const TextureSet& textures, const TextureRef& ref, cons
     footprint.d_dx = scale_rotate(*ref.transform, footprint.d_dx);
     footprint.d_dy = scale_rotate(*ref.transform, footprint.d_dy);
   }
-  return textures.sample(ref, uv, footprint, srgb);
+  return textures.plan(ref, uv, footprint);
+}
+
+// The texture lookups of one surface point: a texture that reads the same
+// texels as the one before it (same size, sampler and coordinates) reuses its plan.
+class PointLookups {
+ public:
+  PointLookups(const TextureSet& textures, const TexCoords& coords) : textures_(textures), coords_(coords) {}
+  glm::vec4 sample(const TextureRef& ref, bool srgb) {
+    if (planned_ == nullptr || !textures_.shares_plan(*planned_, ref)) {
+      plan_ = plan_lookup(textures_, ref, coords_);
+      planned_ = &ref;
+    }
+    return textures_.read(ref, plan_, srgb);
+  }
+
+ private:
+  const TextureSet& textures_;
+  const TexCoords& coords_;
+  const TextureRef* planned_ = nullptr;
+  TexelPlan plan_;
+};
+
+}  // namespace
+
+bool has_texture(const Material& material) {
+  return material.base_color_texture.present() || material.metallic_roughness_texture.present() ||
+         material.normal_texture.present() || material.emissive_texture.present() || material.occlusion_texture.present();
+}
+
+glm::vec4 sample_texture(const TextureSet& textures, const TextureRef& ref, const TexCoords& coords, bool srgb) {
+  return textures.read(ref, plan_lookup(textures, ref, coords), srgb);
 }
 
 UvFootprint uv_footprint(const SurfaceFootprint& footprint, const glm::vec3& edge1, const glm::vec3& edge2,
@@ -81,8 +106,11 @@ float hash_to_unit(float a, float b, float c, std::uint32_t d) {
   return static_cast<float>(h >> 40) * 0x1p-24f;
 }
 
-SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction,
-                             const RayFootprint& footprint) {
+namespace {
+
+// resolve_surface, or without `material_values` only the shape (resolve_shape).
+SurfacePoint resolve_point(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction,
+                           const RayFootprint& footprint, bool material_values) {
   const TextureSet& textures = geometry.textures();
   const InstanceShading& instance = geometry.instances()[static_cast<std::size_t>(hit.target.instance)];
   const MeshPrimitive& primitive = geometry.primitive(hit.target);
@@ -106,6 +134,12 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
   ns = ns_length > 0.0f && std::isfinite(ns_length) ? ns / ns_length : ng;
 
   TexCoords& coords = surface.texcoords;
+  if (!material_values) {
+    surface.front_face = glm::dot(ng, direction) < 0.0f;
+    surface.geometric_normal = surface.front_face ? ng : -ng;
+    surface.shading_normal = surface.front_face ? ns : -ns;
+    return surface;
+  }
   if (!primitive.texcoords0.empty()) coords.uv0 = interpolate(primitive.texcoords0, primitive, hit.triangle, b);
   if (!primitive.texcoords1.empty()) coords.uv1 = interpolate(primitive.texcoords1, primitive, hit.triangle, b);
   if (!footprint.empty() && has_texture(material)) {
@@ -122,6 +156,7 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
     if (!footprint.anisotropic) coords.footprint0.max_anisotropy = coords.footprint1.max_anisotropy = 1;
   }
 
+  PointLookups lookups(textures, coords);
   if (material.normal_texture.present()) {
     const glm::mat3 world_from_object3(instance.world_from_object);
     glm::vec3 tangent;
@@ -149,7 +184,7 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
     if (glm::dot(tangent, tangent) > 1e-20f) {
       tangent = glm::normalize(tangent);
       const glm::vec3 bitangent = glm::cross(ns, tangent) * handedness;
-      const glm::vec4 texel = sample_texture(textures, material.normal_texture, coords, false);
+      const glm::vec4 texel = lookups.sample(material.normal_texture, false);
       const float scale = material.normal_texture.scale;
       const glm::vec3 local(scale * (2.0f * texel.x - 1.0f), scale * (2.0f * texel.y - 1.0f), 2.0f * texel.z - 1.0f);
       const glm::vec3 mapped = local.x * tangent + local.y * bitangent + local.z * ns;
@@ -167,14 +202,14 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
 
   glm::vec4 base_color = material.base_color_factor;
   if (material.base_color_texture.present())
-    base_color *= sample_texture(textures, material.base_color_texture, coords, true);
+    base_color *= lookups.sample(material.base_color_texture, true);
   if (!primitive.colors.empty()) base_color *= interpolate(primitive.colors, primitive, hit.triangle, b);
   surface.base_color = glm::vec3(base_color);
   surface.alpha = base_color.a;
   surface.metallic = material.metallic_factor;
   surface.roughness = material.roughness_factor;
   if (material.metallic_roughness_texture.present()) {
-    const glm::vec4 texel = sample_texture(textures, material.metallic_roughness_texture, coords, false);
+    const glm::vec4 texel = lookups.sample(material.metallic_roughness_texture, false);
     surface.roughness *= texel.y;
     surface.metallic *= texel.z;
   }
@@ -183,14 +218,42 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
   if (surface.front_face || material.double_sided) {
     glm::vec3 emission = material.emissive_factor * material.emissive_strength;
     if (material.emissive_texture.present() && emission != glm::vec3(0.0f))
-      emission *= glm::vec3(sample_texture(textures, material.emissive_texture, coords, true));
+      emission *= glm::vec3(lookups.sample(material.emissive_texture, true));
     surface.emission = emission;
   }
   if (material.occlusion_texture.present()) {
-    const float occluded = sample_texture(textures, material.occlusion_texture, coords, false).x;
+    const float occluded = lookups.sample(material.occlusion_texture, false).x;
     surface.occlusion = 1.0f + material.occlusion_texture.scale * (occluded - 1.0f);
   }
   return surface;
+}
+
+}  // namespace
+
+SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction,
+                             const RayFootprint& footprint) {
+  return resolve_point(geometry, hit, direction, footprint, true);
+}
+
+SurfacePoint resolve_shape(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction) {
+  return resolve_point(geometry, hit, direction, RayFootprint{}, false);
+}
+
+glm::vec2 barycentric_at(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& position) {
+  const InstanceShading& instance = geometry.instances()[static_cast<std::size_t>(hit.target.instance)];
+  const MeshPrimitive& primitive = geometry.primitive(hit.target);
+  const std::size_t base = static_cast<std::size_t>(hit.triangle) * 3;
+  const glm::vec3& p0 = primitive.positions[primitive.indices[base]];
+  const glm::vec3& p1 = primitive.positions[primitive.indices[base + 1]];
+  const glm::vec3& p2 = primitive.positions[primitive.indices[base + 2]];
+  const glm::mat3 world_from_object3(instance.world_from_object);
+  const glm::vec3 edge1 = world_from_object3 * (p1 - p0), edge2 = world_from_object3 * (p2 - p0);
+  const glm::vec3 offset = position - glm::vec3(instance.world_from_object * glm::vec4(p0, 1.0f));
+  const float a = glm::dot(edge1, edge1), b = glm::dot(edge1, edge2), c = glm::dot(edge2, edge2);
+  const float determinant = a * c - b * b;
+  if (!(std::abs(determinant) > 1e-30f)) return hit.barycentric;
+  const float r1 = glm::dot(edge1, offset), r2 = glm::dot(edge2, offset);
+  return {(c * r1 - b * r2) / determinant, (a * r2 - b * r1) / determinant};
 }
 
 }  // namespace camanim::render

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "camanim/image/srgb.hpp"
 
@@ -32,6 +33,8 @@ float wrap(float coordinate, WrapMode mode) {
 }
 
 int wrap_texel(int index, int size, WrapMode mode) {
+  // Lookups step at most one texel past an edge: inside, no division is needed.
+  if (static_cast<unsigned>(index) < static_cast<unsigned>(size)) return index;
   if (mode == WrapMode::clamp_to_edge) return std::clamp(index, 0, size - 1);
   if (mode == WrapMode::mirrored_repeat) {
     const int period = 2 * size;
@@ -41,46 +44,76 @@ int wrap_texel(int index, int size, WrapMode mode) {
   return ((index % size) + size) % size;
 }
 
-glm::vec4 fetch(const MipLevel& level, int x, int y, bool srgb) {
-  const std::uint8_t* texel =
-      &level.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(level.width) + static_cast<std::size_t>(x)) * 4];
+glm::vec4 fetch(const MipLevel& level, std::size_t texel, bool srgb) {
+  const std::uint8_t* rgba = &level.rgba[texel * 4];
   if (srgb) {
     const auto& table = srgb_table();
-    return {table[texel[0]], table[texel[1]], table[texel[2]], static_cast<float>(texel[3]) / 255.0f};
+    return {table[rgba[0]], table[rgba[1]], table[rgba[2]], static_cast<float>(rgba[3]) / 255.0f};
   }
-  return glm::vec4(texel[0], texel[1], texel[2], texel[3]) / 255.0f;
+  return glm::vec4(rgba[0], rgba[1], rgba[2], rgba[3]) / 255.0f;
 }
 
-// One nearest or bilinear lookup in one level.
-glm::vec4 lookup(const MipLevel& level, const TextureRef& ref, glm::vec2 uv, FilterMode filter, bool srgb) {
+// One nearest or bilinear read of one level.
+TexelPlan::Read plan_read(const MipLevel& level, int level_index, const TextureRef& ref, glm::vec2 uv, FilterMode filter) {
+  TexelPlan::Read read;
+  read.level = level_index;
+  const auto texel = [&](int x, int y) {
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(level.width) + static_cast<std::size_t>(x);
+  };
   const float x = wrap(uv.x, ref.wrap_s) * static_cast<float>(level.width);
   const float y = wrap(uv.y, ref.wrap_t) * static_cast<float>(level.height);
   if (filter == FilterMode::nearest) {
-    return fetch(level, wrap_texel(static_cast<int>(std::floor(x)), level.width, ref.wrap_s),
-                 wrap_texel(static_cast<int>(std::floor(y)), level.height, ref.wrap_t), srgb);
+    read.nearest = true;
+    read.texels[0] = texel(wrap_texel(static_cast<int>(std::floor(x)), level.width, ref.wrap_s),
+                           wrap_texel(static_cast<int>(std::floor(y)), level.height, ref.wrap_t));
+    return read;
   }
   const float fx = x - 0.5f, fy = y - 0.5f;
   const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
-  const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
+  read.tx = fx - static_cast<float>(x0);
+  read.ty = fy - static_cast<float>(y0);
   const int xa = wrap_texel(x0, level.width, ref.wrap_s), xb = wrap_texel(x0 + 1, level.width, ref.wrap_s);
   const int ya = wrap_texel(y0, level.height, ref.wrap_t), yb = wrap_texel(y0 + 1, level.height, ref.wrap_t);
-  const glm::vec4 top = glm::mix(fetch(level, xa, ya, srgb), fetch(level, xb, ya, srgb), tx);
-  const glm::vec4 bottom = glm::mix(fetch(level, xa, yb, srgb), fetch(level, xb, yb, srgb), tx);
-  return glm::mix(top, bottom, ty);
+  read.texels = {texel(xa, ya), texel(xb, ya), texel(xa, yb), texel(xb, yb)};
+  return read;
+}
+
+glm::vec4 read_level(const MipLevel& level, const TexelPlan::Read& read, bool srgb) {
+  if (read.nearest) return fetch(level, read.texels[0], srgb);
+  const glm::vec4 top = glm::mix(fetch(level, read.texels[0], srgb), fetch(level, read.texels[1], srgb), read.tx);
+  const glm::vec4 bottom = glm::mix(fetch(level, read.texels[2], srgb), fetch(level, read.texels[3], srgb), read.tx);
+  return glm::mix(top, bottom, read.ty);
 }
 
 // A lookup at a continuous level of detail, as the sampler's mipmap mode reads it.
-glm::vec4 lookup_lod(const MipPyramid& pyramid, const TextureRef& ref, glm::vec2 uv, float lod, FilterMode filter,
-                     bool srgb) {
+TexelPlan::Probe plan_probe(const MipPyramid& pyramid, const TextureRef& ref, glm::vec2 uv, float lod, FilterMode filter) {
+  TexelPlan::Probe probe;
   const int last = pyramid.level_count() - 1;
-  if (lod <= 0.0f || last == 0) return lookup(pyramid.level(0), ref, uv, filter, srgb);
-  if (ref.mipmap == MipmapMode::nearest)
-    return lookup(pyramid.level(std::min(last, static_cast<int>(std::lround(lod)))), ref, uv, filter, srgb);
+  if (lod <= 0.0f || last == 0) {
+    probe.sharp = plan_read(pyramid.level(0), 0, ref, uv, filter);
+    return probe;
+  }
+  if (ref.mipmap == MipmapMode::nearest) {
+    const int level = std::min(last, static_cast<int>(std::lround(lod)));
+    probe.sharp = plan_read(pyramid.level(level), level, ref, uv, filter);
+    return probe;
+  }
   const int fine = std::min(last, static_cast<int>(std::floor(lod)));
-  const float blend = fine == last ? 0.0f : lod - static_cast<float>(fine);
-  const glm::vec4 sharp = lookup(pyramid.level(fine), ref, uv, filter, srgb);
-  if (blend <= 0.0f) return sharp;
-  return glm::mix(sharp, lookup(pyramid.level(fine + 1), ref, uv, filter, srgb), blend);
+  probe.blend = fine == last ? 0.0f : lod - static_cast<float>(fine);
+  probe.sharp = plan_read(pyramid.level(fine), fine, ref, uv, filter);
+  if (probe.blend > 0.0f) probe.coarse = plan_read(pyramid.level(fine + 1), fine + 1, ref, uv, filter);
+  return probe;
+}
+
+glm::vec4 read_probe(const MipPyramid& pyramid, const TexelPlan::Probe& probe, bool srgb) {
+  const glm::vec4 sharp = read_level(pyramid.level(probe.sharp.level), probe.sharp, srgb);
+  if (probe.blend <= 0.0f) return sharp;
+  return glm::mix(sharp, read_level(pyramid.level(probe.coarse.level), probe.coarse, srgb), probe.blend);
+}
+
+bool same_transform(const std::optional<UvTransform>& a, const std::optional<UvTransform>& b) {
+  if (!a || !b) return !a && !b;
+  return a->offset == b->offset && a->rotation == b->rotation && a->scale == b->scale;
 }
 
 }  // namespace
@@ -114,27 +147,64 @@ TextureSet::TextureSet(const Scene& scene) : srgb_(scene.images.size()), raw_(sc
   }
 }
 
-glm::vec4 TextureSet::sample(const TextureRef& ref, glm::vec2 uv, const UvFootprint& footprint, bool srgb) const {
+const MipPyramid& TextureSet::pyramid(const TextureRef& ref, bool srgb) const {
   const auto image = static_cast<std::size_t>(ref.image);
-  const MipPyramid* pyramid = &(srgb ? srgb_ : raw_)[image];
+  const MipPyramid& wanted = (srgb ? srgb_ : raw_)[image];
   // Level 0 is the same texels either way; only the coarser levels differ.
-  if (pyramid->level_count() == 0) pyramid = &(srgb ? raw_ : srgb_)[image];
-  if (pyramid->level_count() == 0) return glm::vec4(1.0f);
-  const MipLevel base = pyramid->level(0);
-  if (base.width <= 0 || base.height <= 0) return glm::vec4(1.0f);
+  return wanted.level_count() > 0 ? wanted : (srgb ? raw_ : srgb_)[image];
+}
+
+TexelPlan TextureSet::plan(const TextureRef& ref, glm::vec2 uv, const UvFootprint& footprint) const {
+  TexelPlan plan;
+  const MipPyramid& pyramid = this->pyramid(ref, false);  // the sRGB one has the same sizes
+  const MipLevel base = pyramid.level_count() > 0 ? pyramid.level(0) : MipLevel{};
+  if (base.width <= 0 || base.height <= 0) {
+    plan.white = true;
+    return plan;
+  }
   const glm::vec2 size(static_cast<float>(base.width), static_cast<float>(base.height));
   const LodChoice lod = choose_lod(footprint.d_dx * size, footprint.d_dy * size, footprint.max_anisotropy);
-  if (lod.magnified) return lookup(base, ref, uv, ref.mag_filter, srgb);
-  if (ref.mipmap == MipmapMode::none) return lookup(base, ref, uv, ref.min_filter, srgb);
-  if (lod.probes == 1) return lookup_lod(*pyramid, ref, uv, lod.lod, ref.min_filter, srgb);
+  if (lod.magnified || ref.mipmap == MipmapMode::none) {
+    plan.probe[0].sharp = plan_read(base, 0, ref, uv, lod.magnified ? ref.mag_filter : ref.min_filter);
+    return plan;
+  }
+  if (lod.probes == 1) {
+    plan.probe[0] = plan_probe(pyramid, ref, uv, lod.lod, ref.min_filter);
+    return plan;
+  }
+  plan.probes = lod.probes;
   const glm::vec2 major_uv = lod.major_axis / size;
   const float inverse = 1.0f / static_cast<float>(lod.probes);
-  glm::vec4 sum(0.0f);
   for (int i = 0; i < lod.probes; ++i) {
     const glm::vec2 at = uv + major_uv * ((static_cast<float>(i) + 0.5f) * inverse - 0.5f);
-    sum += lookup_lod(*pyramid, ref, at, lod.lod, ref.min_filter, srgb);
+    plan.probe[static_cast<std::size_t>(i)] = plan_probe(pyramid, ref, at, lod.lod, ref.min_filter);
   }
+  return plan;
+}
+
+glm::vec4 TextureSet::read(const TextureRef& ref, const TexelPlan& plan, bool srgb) const {
+  if (plan.white) return glm::vec4(1.0f);
+  const MipPyramid& pyramid = this->pyramid(ref, srgb);
+  if (plan.probes == 1) return read_probe(pyramid, plan.probe[0], srgb);
+  const float inverse = 1.0f / static_cast<float>(plan.probes);
+  glm::vec4 sum(0.0f);
+  for (int i = 0; i < plan.probes; ++i) sum += read_probe(pyramid, plan.probe[static_cast<std::size_t>(i)], srgb);
   return sum * inverse;
+}
+
+glm::vec4 TextureSet::sample(const TextureRef& ref, glm::vec2 uv, const UvFootprint& footprint, bool srgb) const {
+  return read(ref, plan(ref, uv, footprint), srgb);
+}
+
+bool TextureSet::shares_plan(const TextureRef& a, const TextureRef& b) const {
+  if (!a.present() || !b.present()) return false;
+  const MipPyramid& pa = pyramid(a, false);
+  const MipPyramid& pb = pyramid(b, false);
+  if (pa.level_count() == 0 || pa.level_count() != pb.level_count()) return false;
+  const MipLevel la = pa.level(0), lb = pb.level(0);
+  return la.width == lb.width && la.height == lb.height && a.texcoord == b.texcoord && a.wrap_s == b.wrap_s &&
+         a.wrap_t == b.wrap_t && a.mag_filter == b.mag_filter && a.min_filter == b.min_filter && a.mipmap == b.mipmap &&
+         same_transform(a.transform, b.transform);
 }
 
 }  // namespace camanim::render

@@ -5,6 +5,8 @@
 // Internal to the render module.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -35,6 +37,29 @@ struct LodChoice {
 };
 LodChoice choose_lod(glm::vec2 dx_texels, glm::vec2 dy_texels, int max_anisotropy = kMaxAnisotropy);
 
+// Which texels a filtered lookup reads and with what weights, apart from the
+// texels themselves: every texture of the same size read with the same sampler
+// at the same UV and footprint reads the same places (a material's base colour,
+// metallic-roughness and normal maps usually do), so one plan serves them all.
+struct TexelPlan {
+  // One nearest or bilinear read of one level: texel indices (y * width + x)
+  // of the 2 x 2 corners, top-left, top-right, bottom-left, bottom-right.
+  struct Read {
+    int level = 0;
+    std::array<std::uint32_t, 4> texels{};
+    float tx = 0.0f, ty = 0.0f;
+    bool nearest = false;
+  };
+  // A lookup at a continuous level: the finer level's read blended towards the coarser one.
+  struct Probe {
+    Read sharp, coarse;
+    float blend = 0.0f;  // <= 0: the sharp read alone
+  };
+  bool white = false;  // an image without texels
+  int probes = 1;      // > 1: the probes are averaged (anisotropic filtering)
+  std::array<Probe, kMaxAnisotropy> probe{};
+};
+
 // The mip pyramids of a scene's images, in the colour spaces its material
 // slots read them (sRGB for base colour and emissive, raw for the rest).
 class TextureSet {
@@ -45,9 +70,19 @@ class TextureSet {
 
   // RGBA in [0, 1] (linear when `srgb`) at `uv` (already transformed by
   // KHR_texture_transform, as is `footprint`). White for an image without texels.
+  // The same as read(ref, plan(ref, uv, footprint), srgb).
   glm::vec4 sample(const TextureRef& ref, glm::vec2 uv, const UvFootprint& footprint, bool srgb) const;
 
+  TexelPlan plan(const TextureRef& ref, glm::vec2 uv, const UvFootprint& footprint) const;
+  // `plan` made for `ref` or for a texture that shares_plan with it.
+  glm::vec4 read(const TextureRef& ref, const TexelPlan& plan, bool srgb) const;
+  // Whether a and b, looked up at the same UV and footprint, read the same texels:
+  // images of one size, the same wrap, filter and mipmap modes, TEXCOORD set and transform.
+  bool shares_plan(const TextureRef& a, const TextureRef& b) const;
+
  private:
+  const MipPyramid& pyramid(const TextureRef& ref, bool srgb) const;  // empty (level_count 0) without texels
+
   std::vector<MipPyramid> srgb_, raw_;  // per image; empty where no slot reads it that way
 };
 
