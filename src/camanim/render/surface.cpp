@@ -60,12 +60,12 @@ class PointLookups {
   TexelPlan plan_;
 };
 
-}  // namespace
-
 bool has_texture(const Material& material) {
   return material.base_color_texture.present() || material.metallic_roughness_texture.present() ||
          material.normal_texture.present() || material.emissive_texture.present() || material.occlusion_texture.present();
 }
+
+}  // namespace
 
 glm::vec4 sample_texture(const TextureSet& textures, const TextureRef& ref, const TexCoords& coords, bool srgb) {
   return textures.read(ref, plan_lookup(textures, ref, coords), srgb);
@@ -106,11 +106,8 @@ float hash_to_unit(float a, float b, float c, std::uint32_t d) {
   return static_cast<float>(h >> 40) * 0x1p-24f;
 }
 
-namespace {
-
-// resolve_surface, or without `material_values` only the shape (resolve_shape).
-SurfacePoint resolve_point(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction,
-                           const RayFootprint& footprint, bool material_values) {
+SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction,
+                             const RayFootprint& footprint) {
   const TextureSet& textures = geometry.textures();
   const InstanceShading& instance = geometry.instances()[static_cast<std::size_t>(hit.target.instance)];
   const MeshPrimitive& primitive = geometry.primitive(hit.target);
@@ -134,12 +131,6 @@ SurfacePoint resolve_point(const SceneGeometry& geometry, const TraceHit& hit, c
   ns = ns_length > 0.0f && std::isfinite(ns_length) ? ns / ns_length : ng;
 
   TexCoords& coords = surface.texcoords;
-  if (!material_values) {
-    surface.front_face = glm::dot(ng, direction) < 0.0f;
-    surface.geometric_normal = surface.front_face ? ng : -ng;
-    surface.shading_normal = surface.front_face ? ns : -ns;
-    return surface;
-  }
   if (!primitive.texcoords0.empty()) coords.uv0 = interpolate(primitive.texcoords0, primitive, hit.triangle, b);
   if (!primitive.texcoords1.empty()) coords.uv1 = interpolate(primitive.texcoords1, primitive, hit.triangle, b);
   if (!footprint.empty() && has_texture(material)) {
@@ -226,34 +217,6 @@ SurfacePoint resolve_point(const SceneGeometry& geometry, const TraceHit& hit, c
     surface.occlusion = 1.0f + material.occlusion_texture.scale * (occluded - 1.0f);
   }
   return surface;
-}
-
-}  // namespace
-
-SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction,
-                             const RayFootprint& footprint) {
-  return resolve_point(geometry, hit, direction, footprint, true);
-}
-
-SurfacePoint resolve_shape(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction) {
-  return resolve_point(geometry, hit, direction, RayFootprint{}, false);
-}
-
-glm::vec2 barycentric_at(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& position) {
-  const InstanceShading& instance = geometry.instances()[static_cast<std::size_t>(hit.target.instance)];
-  const MeshPrimitive& primitive = geometry.primitive(hit.target);
-  const std::size_t base = static_cast<std::size_t>(hit.triangle) * 3;
-  const glm::vec3& p0 = primitive.positions[primitive.indices[base]];
-  const glm::vec3& p1 = primitive.positions[primitive.indices[base + 1]];
-  const glm::vec3& p2 = primitive.positions[primitive.indices[base + 2]];
-  const glm::mat3 world_from_object3(instance.world_from_object);
-  const glm::vec3 edge1 = world_from_object3 * (p1 - p0), edge2 = world_from_object3 * (p2 - p0);
-  const glm::vec3 offset = position - glm::vec3(instance.world_from_object * glm::vec4(p0, 1.0f));
-  const float a = glm::dot(edge1, edge1), b = glm::dot(edge1, edge2), c = glm::dot(edge2, edge2);
-  const float determinant = a * c - b * b;
-  if (!(std::abs(determinant) > 1e-30f)) return hit.barycentric;
-  const float r1 = glm::dot(edge1, offset), r2 = glm::dot(edge2, offset);
-  return {(c * r1 - b * r2) / determinant, (a * r2 - b * r1) / determinant};
 }
 
 }  // namespace camanim::render

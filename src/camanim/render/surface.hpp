@@ -40,18 +40,6 @@ struct SurfacePoint {
 SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction,
                              const RayFootprint& footprint);
 
-// The shape of a hit alone: position, geometric normal, interpolated shading
-// normal (no normal map), front face and material; texture coordinates and
-// the material's values keep their defaults. No texture is read.
-SurfacePoint resolve_shape(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& direction);
-
-// Whether any of the material's slots reads a texture.
-bool has_texture(const Material& material);
-
-// Barycentric coordinates (b1, b2) on hit's triangle of the point of its
-// plane nearest to world `position` (outside the triangle when the point is).
-glm::vec2 barycentric_at(const SceneGeometry& geometry, const TraceHit& hit, const glm::vec3& position);
-
 // Texture lookup with the sampler's wrap, filter and mipmap modes and
 // KHR_texture_transform (which scales the footprint too); `srgb` decodes colour
 // textures to linear. Returns RGBA in [0, 1].
