@@ -183,7 +183,7 @@ TEST_CASE("animated scene: a fast box smears over speed x shutter time, and a ca
   }
 }
 
-TEST_CASE("animated scene: nodes follow their parents, rest poses match the loader, clips are chosen by name or index", "[unit][animation]") {
+TEST_CASE("animated scene: nodes follow their parents, rest poses match the loader, clips are chosen by name or index", "[render][animation]") {
   const TempFolder folder("animated_nodes");
   GltfBuilder builder = glowing_box_gltf({-0.1f, -0.1f, -0.1f}, {0.1f, 0.1f, 0.1f}, {1.0f, 0.0f, 0.0f});
   // Node 1, the parent of node 0, moves up 2 m over 1 s; node 0 keeps its 1 m offset.

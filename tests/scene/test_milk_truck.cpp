@@ -34,7 +34,7 @@ bool truck_available() {
 
 }  // namespace
 
-TEST_CASE("milk truck: the wheels' rotation channel evaluates to its keys and moves only the wheels", "[unit][animation]") {
+TEST_CASE("milk truck: the wheels' rotation channel evaluates to its keys and moves only the wheels", "[render][animation]") {
   if (!truck_available()) return;
   const TempFolder folder("milk_truck");
   GltfLoadOptions options;
