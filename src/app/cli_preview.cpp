@@ -101,6 +101,12 @@ void add_preview_command(CLI::App& app, CommandAction& action) {
   command->add_option("--spp", job.shot.settings.spp, "Samples per pixel of the preview renders (default 4)")->check(CLI::Range(1, 1 << 16));
   command->add_option("--threads", job.shot.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096))->capture_default_str();
   command->add_option("--scene", job.shot.scene_index, "glTF scene index (default: the file's default scene)");
+  command->add_option("--animation", job.shot.animation,
+                      "The scene's node animation the renders show: all (the default), none (the rest pose), or one "
+                      "animation's name or index, as `camanim render --animation`");
+  command->add_option("--scene-time-offset", job.shot.scene_time_offset,
+                      "Seconds added to the path's time to get the scene animation's time (default 0)")
+      ->check(CLI::Range(-1e9, 1e9));
   command->add_flag("--lenient", job.shot.lenient, "Render with missing textures (warn instead of failing)");
   command->add_flag("--allow-outside-uris", job.shot.allow_outside_uris,
                     "Let the scene's buffers and images lie outside its folder");

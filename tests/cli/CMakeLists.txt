@@ -122,6 +122,14 @@ if(CAMANIM_RENDERING)
   cli_test(preview_summary 0 STDERR "camanim: preview: 1 file written to [^\n]*preview_summary in [0-9]+:[0-9][0-9]\n$"
            ARGS preview scenes/colonnade.glb paths/flythrough.json -o "${render_out}/preview_summary"
            --resolution 48x27 --spp 1 --no-contact-sheet --views top --overwrite)
+  # preview chooses the scene's animation as render does: an unknown one is refused with the choices.
+  cli_test(preview_unknown_animation 2 ONE_LINE STDERR "turntable.gltf: --animation: no animation 'spin' \\(the scene has "
+           ARGS preview tests/reference/scenes/turntable.gltf tests/reference/paths/turntable_still.json
+           -o "${render_out}/preview_animation" --resolution 48x27 --spp 1 --no-contact-sheet --views top --overwrite
+           --animation spin)
+  cli_test(preview_animation_none 0 ARGS preview tests/reference/scenes/turntable.gltf
+           tests/reference/paths/turntable_still.json -o "${render_out}/preview_animation_none" --resolution 48x27
+           --spp 1 --no-contact-sheet --views top --frames 6 --overwrite --animation none --scene-time-offset 0.5)
   cli_test(regress_help_quiet 0 STDOUT "-q,--quiet.*-v,--verbose" ARGS regress --help)
   cli_test(render_exr_aovs 0 ARGS render scenes/colonnade.glb paths/flythrough.json
            -o ${render_out}/aov_%04d.exr --frames 5 --resolution 32x18 --integrator eyelight --aov depth,normal,albedo,alpha

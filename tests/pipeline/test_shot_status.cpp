@@ -132,6 +132,30 @@ TEST_CASE("fingerprints: reformatting the path keeps every frame; moving a key r
   CHECK(status_of(job).complete());
 }
 
+TEST_CASE("fingerprints: a retimed still camera re-renders frames of an animated scene, not of a scene at rest",
+          "[unit][farm]") {
+  const TempFolder folder("status_retimed");
+  const auto still = [&](double start, const char* name) {
+    nlohmann::json path = {{"fps", 24}, {"resolution", {32, 18}}, {"vfov", 45},
+                           {"keyframes", {{{"time", start}, {"position", {0, 1, 5}}, {"look_at", {0, 0, 0}}},
+                                          {{"time", start + 1}, {"position", {0, 1, 5}}, {"look_at", {0, 0, 0}}}}}};
+    write_file_atomically(folder / name, path.dump());
+    return folder / name;
+  };
+  const auto fingerprint = [](const fs::path& path_file, const char* animation) {
+    ShotSpec spec;
+    spec.scene_file = kSource / "scenes" / "colonnade.glb";
+    spec.path_file = path_file;
+    spec.animation = animation;
+    const ShotPlan plan(spec);
+    return ShotFingerprints(plan, "", "content").of(0);
+  };
+  const fs::path early = still(0.0, "early.json"), late = still(5.0, "late.json");
+  // Frame 0 has the same camera in both; an animated scene is 5 s further on.
+  CHECK(fingerprint(early, "all") != fingerprint(late, "all"));
+  CHECK(fingerprint(early, "none") == fingerprint(late, "none"));
+}
+
 TEST_CASE("render --claim: frames claimed by a live worker are left to it, abandoned ones taken over", "[render][farm]") {
   const TempFolder folder("claim_render");
   RenderJob job = small_job(kSource / "paths" / "flythrough.json", folder / "out");

@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <filesystem>
+#include <initializer_list>
 
 #include "camanim/base/files.hpp"
 #include "camanim/base/hash.hpp"
@@ -13,20 +14,23 @@ namespace camanim {
 
 namespace {
 
-// Every double of the camera, bit for bit: two cameras hash equal only when they generate the same rays.
-void add_camera(Hasher& hasher, const FrameCamera& camera) {
+// Each double bit for bit, little-endian.
+void add_doubles(Hasher& hasher, std::initializer_list<double> values) {
   std::string bits;
-  const auto add = [&bits](double value) {
+  for (const double value : values) {
     const auto word = std::bit_cast<std::uint64_t>(value);
     for (int shift = 0; shift < 64; shift += 8) bits += static_cast<char>((word >> shift) & 0xffU);
-  };
-  add(static_cast<double>(camera.projection == Projection::perspective ? 0 : 1));
-  for (const glm::dvec3& v : {camera.origin, camera.right, camera.up, camera.forward})
-    for (int i = 0; i < 3; ++i) add(v[i]);
-  for (const double value : {static_cast<double>(camera.width), static_cast<double>(camera.height), camera.tan_half_vfov,
-                             camera.half_height, camera.aperture_radius, camera.focus_distance})
-    add(value);
+  }
   hasher.add(bits);
+}
+
+// Every double of the camera: two cameras hash equal only when they generate the same rays.
+void add_camera(Hasher& hasher, const FrameCamera& camera) {
+  add_doubles(hasher, {static_cast<double>(camera.projection == Projection::perspective ? 0 : 1), camera.origin.x,
+                       camera.origin.y, camera.origin.z, camera.right.x, camera.right.y, camera.right.z, camera.up.x,
+                       camera.up.y, camera.up.z, camera.forward.x, camera.forward.y, camera.forward.z,
+                       static_cast<double>(camera.width), static_cast<double>(camera.height), camera.tan_half_vfov,
+                       camera.half_height, camera.aperture_radius, camera.focus_distance});
 }
 
 }  // namespace
@@ -92,6 +96,12 @@ std::string frame_fingerprint(const ShotPlan& plan, std::string_view content_has
   // Under a shutter the whole window's cameras: a key edit can move them and not the frame's own pose.
   if (const std::optional<CameraMotion> motion = plan.motion(frame))
     for (const FrameCamera& camera : motion->nodes()) add_camera(hasher, camera);
+  // Where an animation may play, the scene times the frame sees: a retimed path
+  // (or a still camera) shows the scene at another moment with the same cameras.
+  if (plan.spec().animation != "none") {
+    const ShotPlan::SceneWindow window = plan.scene_window(frame);
+    add_doubles(hasher, {window.start, window.end});
+  }
   return hasher.hex();
 }
 
