@@ -19,7 +19,7 @@ seeds_for() {
   case "$1" in
     fuzz_path) echo "$root/paths $root/tests/cli/data $root/tests/reference/paths" ;;
     fuzz_frame_list) echo "$root/fuzz/seeds/frame_list" ;;
-    fuzz_gltf) echo "$root/tests/scene/data $( [[ -d "$corpus_dir" ]] && echo "$corpus_dir")" ;;
+    fuzz_gltf) echo "$root/tests/scene/data $root/tests/reference/scenes $( [[ -d "$corpus_dir" ]] && echo "$corpus_dir")" ;;
     fuzz_manifest)
       mkdir -p "$build_dir/fuzz-seeds/manifest"
       cp "$root/tests/reference/manifest.json" "$build_dir/fuzz-seeds/manifest/"
