@@ -155,7 +155,7 @@ TEST_CASE("write queue: settle(1) waits for the writes before the newest; check(
   REQUIRE_THROWS_AS(queue.settle(1), OutputError);
 }
 
-TEST_CASE("render job: a write error on a frame stops the run, names the file and leaves no partial file",
+TEST_CASE("render job: a write error stops the run after its own frame's progress line, names the file, leaves no partial file",
           "[render][render-job][write-queue]") {
   const TempFolder folder("job_write_error");
   RenderJob job = eyelight_job(folder.path, "0-7");
@@ -176,16 +176,6 @@ TEST_CASE("render job: a write error on a frame stops the run, names the file an
   // One writer thread writes in order: nothing after the failed frame reaches the disk.
   for (const char* later : {"frame_0004.png", "frame_0005.png", "frame_0006.png", "frame_0007.png"})
     CHECK_FALSE(fs::exists(folder / later));
-}
-
-TEST_CASE("render job: a failed write's error follows its own frame's progress line, not a later frame's",
-          "[render][render-job][write-queue]") {
-  const TempFolder folder("job_write_error_order");
-  RenderJob job = eyelight_job(folder.path, "0-7");
-  job.output.overwrite = true;
-  fs::create_directories(folder / "frame_0003.png" / "taken");
-  std::ostringstream log, out;
-  REQUIRE_THROWS_AS(run_render_job(job, log, false, out), OutputError);
   // Each progress line comes once the frames before it are on disk, so the
   // last one is frame 2's or the failed frame 3's (when its write failed
   // before the line), never a later frame's.
