@@ -144,7 +144,8 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
   for (const std::filesystem::path& file : images.remove_stale_temporaries(frames))
     log << "camanim: removed " << file.string() << ", a temporary whose writer is gone\n";
   // Up-to-date frames are set aside before the scene loads: a finished shot costs no load.
-  const std::vector<int> pending = images.pending(ShotFingerprints(plan, images.extra_settings()), frames);
+  const std::string content_hash = shot_content_hash(plan.spec());  // once: the library below reuses it
+  const std::vector<int> pending = images.pending(ShotFingerprints(plan, images.extra_settings(), content_hash), frames);
   report.frames_skipped = static_cast<int>(frames.size() - pending.size());
   if (report.frames_skipped > 0)
     log << "camanim: keeping " << report.frames_skipped << " of " << count_of(frames.size(), "frame")
@@ -155,6 +156,7 @@ RenderReport run_render_job(const RenderJob& job, std::ostream& log, bool log_is
     return report;
   }
   SceneLibrary library(log_is_terminal);
+  library.know_content_hash(plan.spec(), content_hash);
   const ShotSession session(std::move(plan), library, log);
   report.load_seconds = session.scene().load_seconds;
   report.build_seconds = session.scene().build_seconds;

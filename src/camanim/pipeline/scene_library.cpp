@@ -33,7 +33,19 @@ class StatusLine {
   std::size_t length_;
 };
 
+// What shot_content_hash reads: the scene file (and its resources, which the
+// confinement decides), the scene index, the environment map.
+std::string content_key(const ShotSpec& spec) {
+  const EnvironmentSettings& environment = spec.settings.lighting.environment;
+  return spec.scene_file.string() + "|" + std::to_string(spec.scene_index) + (spec.allow_outside_uris ? "|outside" : "") +
+         (environment.kind == EnvironmentKind::map ? "|" + environment.map.string() : std::string());
+}
+
 }  // namespace
+
+void SceneLibrary::know_content_hash(const ShotSpec& spec, std::string content_hash) {
+  known_hashes_[content_key(spec)] = std::move(content_hash);
+}
 
 LoadedScene SceneLibrary::get(const ShotSpec& spec, std::ostream& log) {
   LoadedScene loaded;
@@ -70,7 +82,8 @@ LoadedScene SceneLibrary::get(const ShotSpec& spec, std::ostream& log) {
     FloatImage environment_map;
     if (has_map) environment_map = read_float_image(lighting.environment.map);
     // The same hash ShotFingerprints computes without loading anything.
-    std::string content_hash = shot_content_hash(spec);
+    const auto known = known_hashes_.find(content_key(spec));
+    std::string content_hash = known != known_hashes_.end() ? known->second : shot_content_hash(spec);
     loaded.load_seconds = seconds_since(load_start);
     const StatusLine status(log, log_is_terminal_, "building the BVH of " + spec.scene_file.string());
     const auto build_start = Clock::now();

@@ -40,6 +40,11 @@ class SceneLibrary {
   // Throws InputError for unreadable scenes or environment maps.
   LoadedScene get(const ShotSpec& spec, std::ostream& log);
 
+  // The content hash of `spec`'s inputs when the caller has computed it already
+  // (render hashes before loading, to set up-to-date frames aside): get() then
+  // does not read the scene's files a second time to hash them.
+  void know_content_hash(const ShotSpec& spec, std::string content_hash);
+
   int scenes_loaded() const { return static_cast<int>(scenes_.size()); }
   int builds() const { return static_cast<int>(render_scenes_.size()); }
 
@@ -52,6 +57,7 @@ class SceneLibrary {
     std::string content_hash;
   };
   bool log_is_terminal_ = false;
+  std::map<std::string, std::string> known_hashes_;  // by content_key()
   std::map<std::string, SceneEntry> scenes_;
   // Declared after scenes_, so destroyed first: each RenderScene points into its Scene.
   std::map<std::string, RenderEntry> render_scenes_;
