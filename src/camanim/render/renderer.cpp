@@ -38,6 +38,9 @@ RenderScene::RenderScene(const Scene& scene, const LightingSettings& lighting, F
 
 render::MotionUpdateStats RenderScene::pose(const SceneAnimator& animator, double start, double end, bool instant) {
   if (!animatable()) return {};
+  // When the chosen clips move nothing that is drawn (--animation none, say), every
+  // time gives the rest pose: one key serves every frame, and it is posed once.
+  if (animator.animated_instances().empty()) start = end = 0.0, instant = true;
   PoseKey key{animator.clips(), start, instant ? start : end, instant};
   if (pose_ && *pose_ == key) return {};
   const auto posing = std::chrono::steady_clock::now();

@@ -20,6 +20,7 @@ SceneGeometry::SceneGeometry(const Scene& scene)
   }
   instances_.reserve(scene.instances.size());
   motion_.resize(scene.instances.size());
+  held_.resize(scene.instances.size());
   for (const MeshInstance& instance : scene.instances) {
     InstanceShading shading;
     shading.mesh = instance.mesh;
@@ -35,6 +36,13 @@ SceneGeometry::SceneGeometry(const Scene& scene)
   }
   default_material_.metallic_factor = 1.0f;  // glTF's default material: metallic 1, roughness 1
   default_material_.roughness_factor = 1.0f;
+}
+
+void SceneGeometry::set_motion(int instance, std::vector<TransformStep> steps) {
+  const auto i = static_cast<std::size_t>(instance);
+  motion_[i] = std::move(steps);
+  held_[i].reset();
+  if (motion_[i].size() == 1) held_[i] = moving_transform(instance, 0.0f);
 }
 
 InstanceTransform SceneGeometry::moving_transform(int instance, float time) const {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -57,13 +58,14 @@ class SceneGeometry {
   InstanceTransform transform_at(int instance, float time) const {
     const InstanceShading& shading = instances_[static_cast<std::size_t>(instance)];
     if (!shading.movable) return {shading.world_from_object, shading.normal_from_object};
-    return moving_transform(instance, time);
+    const std::optional<InstanceTransform>& held = held_[static_cast<std::size_t>(instance)];
+    return held ? *held : moving_transform(instance, time);
   }
   bool has_movable_instances() const { return movable_count_ > 0; }
   // The time steps of a movable instance over the frame's exposure (set before
   // each frame renders, never while one does); its rest pose until then.
   const std::vector<TransformStep>& motion(int instance) const { return motion_[static_cast<std::size_t>(instance)]; }
-  void set_motion(int instance, std::vector<TransformStep> steps) { motion_[static_cast<std::size_t>(instance)] = std::move(steps); }
+  void set_motion(int instance, std::vector<TransformStep> steps);
 
   const MeshPrimitive& primitive(const HitTarget& target) const;
   const Material& material(const HitTarget& target) const;  // the glTF default material when none
@@ -76,6 +78,9 @@ class SceneGeometry {
 
   std::vector<bool> instanced_;
   std::vector<std::vector<TransformStep>> motion_;  // per instance; empty unless movable
+  // A movable instance's transforms while its motion has one step (an instant,
+  // or a pose at rest): the same for every ray, so worked out once a frame.
+  std::vector<std::optional<InstanceTransform>> held_;
   std::size_t movable_count_ = 0;
   Material default_material_;
   TextureSet textures_;
