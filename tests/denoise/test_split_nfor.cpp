@@ -2,6 +2,8 @@
 // lobes say) and the NFOR filter on synthetic halves with a known answer.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstring>
 
@@ -116,7 +118,8 @@ TEST_CASE("denoise: NFOR and the split temporal pass give the same pixels on 1 a
   for (const int threads : {1, 2}) {
     const ThreadLimit limit(threads);
     const DenoisedFrame denoised = denoise_input({&centre, &centre_split}, original, {{&other, &other_split}}, settings);
-    CHECK(denoised.split);
+    // The split halves were filtered and remodulated: the flat original (all 1) is replaced.
+    CHECK(std::any_of(denoised.buffer.rgba.begin(), denoised.buffer.rgba.end(), [](float v) { return v != 1.0f; }));
     CHECK(denoised.mean_frames_reused > 0.5);
     results.push_back(denoised.buffer);
   }

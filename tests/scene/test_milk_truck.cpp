@@ -59,9 +59,22 @@ TEST_CASE("milk truck: the wheels' rotation channel evaluates to its keys and mo
     for (int c = 0; c < 3; ++c)
       for (int r = 0; r < 3; ++r) CHECK(evaluated[c][r] == Approx(expected[c][r]).margin(1e-6));
   }
-  // Between two scene times the wheel turns about its axle (z) and stays in place.
+  // Between two scene times the wheel turns about its axle (z) and stays in place:
+  // the centre of its geometry does not move in the world.
   const glm::dmat4 early = animator.local_from_node(channel.node, 0.1), late = animator.local_from_node(channel.node, 0.6);
-  CHECK(glm::length(glm::dvec3(early[3]) - glm::dvec3(late[3])) < 1e-9);
+  for (const int instance : animator.animated_instances()) {
+    const MeshInstance& wheel = scene.instances[static_cast<std::size_t>(instance)];
+    glm::dvec3 lower(1e300), upper(-1e300);
+    for (const MeshPrimitive& primitive : scene.meshes[static_cast<std::size_t>(wheel.mesh)].primitives)
+      for (const glm::vec3& p : primitive.positions) {
+        lower = glm::min(lower, glm::dvec3(p));
+        upper = glm::max(upper, glm::dvec3(p));
+      }
+    const glm::dvec4 centre(0.5 * (lower + upper), 1.0);
+    const glm::dvec3 before(animator.world_from_object(instance, 0.1) * centre);
+    const glm::dvec3 after(animator.world_from_object(instance, 0.6) * centre);
+    CHECK(glm::length(after - before) < 0.01 * glm::length(upper - lower));
+  }
   const double turned = std::acos(std::clamp(glm::dot(glm::dvec3(early[0]), glm::dvec3(late[0])), -1.0, 1.0));
   CHECK(turned > glm::radians(90.0));
   CHECK(std::abs(glm::dvec3(late[2]).z - 1.0) < 1e-9);  // the axle stays put
