@@ -136,10 +136,10 @@ LuminanceMoments neighbourhood_luminance(const FeatureFrame& frame, const std::v
 }
 
 std::size_t clamp_fireflies(FeatureFrame& frame, float k) {
-  return clamp_fireflies(frame, frame.irradiance, frame.variance, k);
+  return clamp_fireflies(frame, frame.irradiance, &frame.variance, k);
 }
 
-std::size_t clamp_fireflies(const FeatureFrame& frame, std::vector<glm::vec3>& values, std::vector<float>& variance, float k) {
+std::size_t clamp_fireflies(const FeatureFrame& frame, std::vector<glm::vec3>& values, std::vector<float>* variance, float k) {
   if (!(k > 0.0f)) return 0;
   const std::vector<glm::vec3> original = values;
   std::size_t clamped = 0;
@@ -154,7 +154,7 @@ std::size_t clamp_fireflies(const FeatureFrame& frame, std::vector<glm::vec3>& v
       if (!(l > bound) || !(bound > 0.0f)) continue;
       const float scale = bound / l;
       values[p] = original[p] * scale;
-      variance[p] *= scale * scale;
+      if (variance) (*variance)[p] *= scale * scale;
       ++clamped;
     }
   return clamped;

@@ -63,8 +63,9 @@ LuminanceMoments neighbourhood_luminance(const FeatureFrame& frame, const std::v
 // detail, and left alone it survives any edge-stopping filter, since no
 // neighbour resembles it. k <= 0 leaves the frame alone. Returns the pixels clamped.
 std::size_t clamp_fireflies(FeatureFrame& frame, float k);
-// The same on any per-pixel `values` (and their `variance`) over `frame`'s surfaces.
-std::size_t clamp_fireflies(const FeatureFrame& frame, std::vector<glm::vec3>& values, std::vector<float>& variance, float k);
+// The same on any per-pixel `values` over `frame`'s surfaces; their `variance`
+// is scaled with them unless it is null (a caller that measures it afresh).
+std::size_t clamp_fireflies(const FeatureFrame& frame, std::vector<glm::vec3>& values, std::vector<float>* variance, float k);
 
 // Remodulates `irradiance` (one value per pixel of `frame`) into a FrameBuffer with
 // associated alpha; the AOVs of `original` are carried over unchanged.

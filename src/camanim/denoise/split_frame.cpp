@@ -70,10 +70,9 @@ SplitFrame make_split_frame(const FeatureFrame& frame, const FrameBuffer& buffer
     split.specular.b[p] = glm::max(2.0f * specular - specular_half, glm::vec3(0.0f)) * unassociate;
   }
   for (HalfSignal* signal : {&split.diffuse, &split.specular}) {
-    // Clamp each half against the unclamped spread, then measure the spread again.
-    std::vector<float> variance_a = half_variance(frame, *signal), variance_b = variance_a;
-    clamp_fireflies(frame, signal->a, variance_a, firefly_sigma);
-    clamp_fireflies(frame, signal->b, variance_b, firefly_sigma);
+    // Clamp each half against its own neighbourhood, then measure the halves' spread.
+    clamp_fireflies(frame, signal->a, nullptr, firefly_sigma);
+    clamp_fireflies(frame, signal->b, nullptr, firefly_sigma);
     signal->variance = half_variance(frame, *signal);
   }
   return split;
