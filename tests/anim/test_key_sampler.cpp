@@ -53,3 +53,41 @@ TEST_CASE("key sampler: LINEAR rotations slerp along the short arc", "[unit]") {
   CHECK(angle == Approx(0.25 * 0.5 * 3.14159265358979323846).epsilon(1e-9));  // 22.5 degrees, not the long way
   CHECK(std::hypot(std::hypot(q[0], q[1]), std::hypot(q[2], q[3])) == Approx(1.0).epsilon(1e-12));
 }
+
+TEST_CASE("key sampler: interpolation names, and the checks both glTF readers share", "[unit]") {
+  CHECK(interpolation_from_name("") == GltfInterpolation::linear);
+  CHECK(interpolation_from_name("STEP") == GltfInterpolation::step);
+  CHECK(interpolation_from_name("CUBICSPLINE") == GltfInterpolation::cubic_spline);
+  CHECK_FALSE(interpolation_from_name("linear").has_value());  // the spec's names are upper case
+
+  GltfSampler sampler;
+  sampler.components = 3;
+  CHECK(sampler_problem(sampler)->text == "has no key times");
+  sampler.times = {0.0, 1.0};
+  sampler.values = {0, 0, 0, 1, 1, 1};
+  CHECK_FALSE(sampler_problem(sampler).has_value());
+  sampler.interpolation = GltfInterpolation::cubic_spline;  // needs in-tangent, value and out-tangent per key
+  const auto short_output = sampler_problem(sampler);
+  REQUIRE(short_output.has_value());
+  CHECK(short_output->field == "output");
+  CHECK(short_output->text == "holds 2 elements for 2 key times");
+  sampler.interpolation = GltfInterpolation::linear;
+  sampler.times = {1.0, 1.0};
+  const auto repeated = sampler_problem(sampler);
+  REQUIRE(repeated.has_value());
+  CHECK(repeated->field == "input");
+  CHECK(repeated->text == "key times must increase strictly and be finite (key 1)");
+  sampler.times = {0.0, 1.0};
+  sampler.values[4] = std::nan("");
+  CHECK(sampler_problem(sampler)->text == "has a value that is not finite");
+}
+
+TEST_CASE("key sampler: a node's T * R * S matrix scales first, then rotates, then translates", "[unit]") {
+  const glm::dquat quarter_turn_about_y = glm::angleAxis(std::acos(-1.0) / 2.0, glm::dvec3(0, 1, 0));
+  const glm::dmat4 m = trs_matrix({1, 2, 3}, quarter_turn_about_y, {2, 1, 1});
+  const glm::dvec4 moved = m * glm::dvec4(1, 0, 0, 1);  // scaled to (2,0,0), turned to (0,0,-2), then moved
+  CHECK(moved.x == Approx(1.0).margin(1e-12));
+  CHECK(moved.y == Approx(2.0));
+  CHECK(moved.z == Approx(1.0));
+  CHECK(moved.w == 1.0);
+}

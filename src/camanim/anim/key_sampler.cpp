@@ -1,10 +1,42 @@
 #include "camanim/anim/key_sampler.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "camanim/anim/quat_math.hpp"
+#include "camanim/base/text.hpp"
 
 namespace camanim {
+
+std::optional<GltfInterpolation> interpolation_from_name(std::string_view name) {
+  if (name.empty() || name == "LINEAR") return GltfInterpolation::linear;
+  if (name == "STEP") return GltfInterpolation::step;
+  if (name == "CUBICSPLINE") return GltfInterpolation::cubic_spline;
+  return std::nullopt;
+}
+
+std::optional<SamplerProblem> sampler_problem(const GltfSampler& sampler) {
+  const std::size_t keys = sampler.times.size();
+  if (keys == 0) return SamplerProblem{"input", "has no key times"};
+  const std::size_t components = static_cast<std::size_t>(sampler.components);
+  const std::size_t per_key = sampler.interpolation == GltfInterpolation::cubic_spline ? 3 : 1;
+  if (sampler.values.size() != keys * per_key * components)
+    return SamplerProblem{"output", "holds " + std::to_string(sampler.values.size() / components) + " elements for " +
+                                        count_of(keys, "key time")};
+  for (std::size_t k = 0; k < keys; ++k)
+    if (!std::isfinite(sampler.times[k]) || (k > 0 && !(sampler.times[k] > sampler.times[k - 1])))
+      return SamplerProblem{"input", "key times must increase strictly and be finite (key " + std::to_string(k) + ")"};
+  for (double v : sampler.values)
+    if (!std::isfinite(v)) return SamplerProblem{"output", "has a value that is not finite"};
+  return std::nullopt;
+}
+
+glm::dmat4 trs_matrix(const glm::dvec3& translation, const glm::dquat& rotation, const glm::dvec3& scale) {
+  glm::dmat4 matrix = glm::mat4_cast(rotation);
+  for (int c = 0; c < 3; ++c) matrix[c] *= scale[c];
+  matrix[3] = glm::dvec4(translation, 1.0);
+  return matrix;
+}
 
 std::vector<double> evaluate_sampler(const GltfSampler& sampler, double t, bool rotation) {
   const int n = sampler.components;

@@ -9,7 +9,13 @@
 // Before the first key a sampler holds its first value, after the last its last.
 #pragma once
 
+#include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 namespace camanim {
 
@@ -21,6 +27,22 @@ struct GltfSampler {
   int components = 1;
   GltfInterpolation interpolation = GltfInterpolation::linear;
 };
+
+// A sampler's interpolation name; an absent one ("") is LINEAR. Empty for an unknown name.
+std::optional<GltfInterpolation> interpolation_from_name(std::string_view name);
+
+// What is wrong with a sampler read from a file, for the readers' messages: `field` is
+// "input" (the key times) or "output" (the values).
+struct SamplerProblem {
+  std::string field;
+  std::string text;
+};
+// Checks what evaluate_sampler relies on: at least one key, the values the key count and
+// interpolation need, finite and strictly increasing times, finite values.
+std::optional<SamplerProblem> sampler_problem(const GltfSampler& sampler);
+
+// A glTF node's local transform from its properties: T * R * S (glTF 2.0, section 3.5.3).
+glm::dmat4 trs_matrix(const glm::dvec3& translation, const glm::dquat& rotation, const glm::dvec3& scale);
 
 // Evaluates a sampler at t; `components` doubles. `rotation`: the values are
 // quaternions [x, y, z, w], slerped when LINEAR (not normalised otherwise).

@@ -8,6 +8,10 @@
 
 namespace camanim {
 
+bool is_index_text(std::string_view text) {
+  return !text.empty() && text.size() < 10 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
 std::string count_of(std::size_t count, std::string_view noun) {
   std::string text = std::to_string(count);
   text += ' ';

@@ -16,6 +16,9 @@ std::string format_double(double value);
 // English plurals: the noun + "s").
 std::string count_of(std::size_t count, std::string_view noun);
 
+// Whether a choice such as `--animation 2` names an item by its index: one to nine decimal digits.
+bool is_index_text(std::string_view text);
+
 // First non-empty line of a library message, without trailing blanks (one-line
 // errors), or `fallback` when the message is empty.
 std::string first_line(const std::string& text, std::string_view fallback = {});

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "camanim/anim/quat_math.hpp"
+#include "camanim/base/text.hpp"
 
 namespace camanim {
 using Json = nlohmann::json;
@@ -16,10 +17,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 std::string indexed(const char* array, std::size_t index) { return std::string(array) + "[" + std::to_string(index) + "]"; }
-
-bool is_index_text(const std::string& text) {
-  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
 
 const Json& array_field(const Json& object, const char* field) {
   static const Json empty = Json::array();
@@ -155,23 +152,14 @@ GltfCameraRig::GltfCameraRig(const GltfFile& file, const GltfCameraChoice& choic
     const Json& sampler = samplers[s];
     const std::string sampler_item = indexed("animations", *animation_) + "." + indexed("samplers", s);
     const std::string interpolation = sampler.value("interpolation", "LINEAR");
-    channel.sampler.interpolation = interpolation == "STEP" ? GltfInterpolation::step
-                                    : interpolation == "CUBICSPLINE" ? GltfInterpolation::cubic_spline
-                                                                     : GltfInterpolation::linear;
-    if (interpolation != "STEP" && interpolation != "LINEAR" && interpolation != "CUBICSPLINE")
-      file.fail(sampler_item + ".interpolation", "unknown '" + interpolation + "'");
+    const std::optional<GltfInterpolation> kind = interpolation_from_name(interpolation);
+    if (!kind) file.fail(sampler_item + ".interpolation", "unknown '" + interpolation + "'");
+    channel.sampler.interpolation = *kind;
     channel.sampler.components = channel.target == 1 ? 4 : channel.target == 3 ? 1 : 3;
     channel.sampler.times = file.read_accessor(sampler.value("input", -1), 1, sampler_item + ".input");
     channel.sampler.values = file.read_accessor(sampler.value("output", -1), channel.sampler.components, sampler_item + ".output");
-    const std::size_t keys = channel.sampler.times.size();
-    const std::size_t expected = keys * channel.sampler.components *
-                                 (channel.sampler.interpolation == GltfInterpolation::cubic_spline ? 3 : 1);
-    if (channel.sampler.values.size() != expected)
-      file.fail(sampler_item + ".output", "holds " + std::to_string(channel.sampler.values.size() / channel.sampler.components) +
-                                              " elements for " + std::to_string(keys) + " key times");
-    for (std::size_t k = 1; k < keys; ++k)
-      if (!(channel.sampler.times[k] > channel.sampler.times[k - 1]))
-        file.fail(sampler_item + ".input", "key times must increase strictly (key " + std::to_string(k) + ")");
+    if (const std::optional<SamplerProblem> wrong = sampler_problem(channel.sampler))
+      file.fail(sampler_item + "." + wrong->field, wrong->text);
     if (channel.sampler.times.front() < 0.0) file.fail(sampler_item + ".input", "negative key time");
     start_ = first ? channel.sampler.times.front() : std::min(start_, channel.sampler.times.front());
     end_ = first ? channel.sampler.times.back() : std::max(end_, channel.sampler.times.back());
@@ -200,11 +188,7 @@ glm::dmat4 GltfCameraRig::local_matrix(int node, double t) const {
     if (channel.target == 1) rotation = {v[0], v[1], v[2], v[3]};
     if (channel.target == 2) scale = {v[0], v[1], v[2]};
   }
-  const Quat q = glm::normalize(quat_from_xyzw(rotation.x, rotation.y, rotation.z, rotation.w));
-  glm::dmat4 matrix = glm::mat4_cast(q);
-  for (int c = 0; c < 3; ++c) matrix[c] *= scale[c];
-  matrix[3] = glm::dvec4(translation, 1.0);
-  return matrix;
+  return trs_matrix(translation, glm::normalize(quat_from_xyzw(rotation.x, rotation.y, rotation.z, rotation.w)), scale);
 }
 
 CameraPose GltfCameraRig::pose_at(double t) const {

@@ -39,7 +39,7 @@ SceneNode rest_node(LoadContext& context, std::size_t index) {
 }
 
 // The sampler of a TRS channel, or an empty optional with `problem` set.
-std::optional<GltfSampler> read_sampler(LoadContext& context, AccessorReader& accessors, const tinygltf::Animation& animation,
+std::optional<GltfSampler> read_sampler(AccessorReader& accessors, const tinygltf::Animation& animation,
                                         int sampler_index, NodeProperty property, const std::string& item,
                                         std::string& problem) {
   if (!in_range(sampler_index, animation.samplers.size())) {
@@ -49,14 +49,12 @@ std::optional<GltfSampler> read_sampler(LoadContext& context, AccessorReader& ac
   const tinygltf::AnimationSampler& source = animation.samplers[static_cast<std::size_t>(sampler_index)];
   const std::string sampler_item = item + ".samplers[" + std::to_string(sampler_index) + "]";
   GltfSampler sampler;
-  const std::string& interpolation = source.interpolation;
-  if (interpolation == "STEP") sampler.interpolation = GltfInterpolation::step;
-  else if (interpolation == "CUBICSPLINE") sampler.interpolation = GltfInterpolation::cubic_spline;
-  else if (interpolation == "LINEAR" || interpolation.empty()) sampler.interpolation = GltfInterpolation::linear;
-  else {
-    problem = "unknown interpolation '" + interpolation + "'";
+  const std::optional<GltfInterpolation> interpolation = interpolation_from_name(source.interpolation);
+  if (!interpolation) {
+    problem = "unknown interpolation '" + source.interpolation + "'";
     return std::nullopt;
   }
+  sampler.interpolation = *interpolation;
   sampler.components = property == NodeProperty::rotation ? 4 : 3;
   static constexpr std::array<int, 1> kScalar{1};
   const std::array<int, 1> element{sampler.components};
@@ -65,29 +63,10 @@ std::optional<GltfSampler> read_sampler(LoadContext& context, AccessorReader& ac
   const std::vector<float> values = accessors.read_floats(source.output, sampler_item + ".output", element, components);
   sampler.times.assign(times.begin(), times.end());
   sampler.values.assign(values.begin(), values.end());
-  const std::size_t keys = sampler.times.size();
-  const std::size_t per_key = sampler.interpolation == GltfInterpolation::cubic_spline ? 3 : 1;
-  if (keys == 0) {
-    problem = "has no key times";
+  if (const std::optional<SamplerProblem> wrong = sampler_problem(sampler)) {
+    problem = "samplers[" + std::to_string(sampler_index) + "]." + wrong->field + " " + wrong->text;
     return std::nullopt;
   }
-  if (sampler.values.size() != keys * per_key * static_cast<std::size_t>(sampler.components)) {
-    problem = "output holds " + std::to_string(sampler.values.size() / static_cast<std::size_t>(sampler.components)) +
-              " elements for " + count_of(keys, "key time");
-    return std::nullopt;
-  }
-  for (std::size_t k = 0; k < keys; ++k) {
-    if (!std::isfinite(sampler.times[k]) || (k > 0 && !(sampler.times[k] > sampler.times[k - 1]))) {
-      problem = "key times must be finite and increase strictly (key " + std::to_string(k) + ")";
-      return std::nullopt;
-    }
-  }
-  for (double v : sampler.values)
-    if (!std::isfinite(v)) {
-      problem = "output has a value that is not finite";
-      return std::nullopt;
-    }
-  (void)context;
   return sampler;
 }
 
@@ -131,7 +110,7 @@ void convert_animations(LoadContext& context, AccessorReader& accessors) {
                                            : NodeProperty::scale;
       std::string problem;
       std::optional<GltfSampler> sampler =
-          read_sampler(context, accessors, source, channel.sampler, out.property, item, problem);
+          read_sampler(accessors, source, channel.sampler, out.property, item, problem);
       if (!sampler) {
         context.warn(channel_item, problem + "; channel ignored");
         continue;

@@ -7,6 +7,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "camanim/anim/key_sampler.hpp"
 #include "camanim/scene/gltf_lights.hpp"
 
 namespace camanim::gltf {
@@ -27,22 +28,17 @@ glm::dmat4 local_transform(const LoadContext& context, int node_index) {
     return true;
   };
   if (check(node.matrix, 16, "matrix")) return glm::make_mat4(node.matrix.data());  // column-major
-  glm::dmat4 translation(1.0), rotation(1.0), scale(1.0);
-  if (check(node.translation, 3, "translation")) {
-    translation[3] = glm::dvec4(node.translation[0], node.translation[1], node.translation[2], 1.0);
-  }
+  glm::dvec3 translation(0.0), scale(1.0);
+  glm::dquat rotation(1.0, 0.0, 0.0, 0.0);
+  if (check(node.translation, 3, "translation")) translation = {node.translation[0], node.translation[1], node.translation[2]};
   if (check(node.rotation, 4, "rotation")) {
-    glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);  // w, x, y, z
+    const glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);  // w, x, y, z
     const double length = glm::length(q);
     if (!(length > 1e-12)) context.fail(item + ".rotation", "quaternion has zero length");
-    rotation = glm::mat4_cast(q / length);
+    rotation = q / length;
   }
-  if (check(node.scale, 3, "scale")) {
-    scale[0][0] = node.scale[0];
-    scale[1][1] = node.scale[1];
-    scale[2][2] = node.scale[2];
-  }
-  return translation * rotation * scale;
+  if (check(node.scale, 3, "scale")) scale = {node.scale[0], node.scale[1], node.scale[2]};
+  return trs_matrix(translation, rotation, scale);
 }
 
 void add_camera(LoadContext& context, int node_index, const glm::dmat4& world_from_node) {

@@ -3,15 +3,12 @@
 #include <algorithm>
 
 #include "camanim/base/errors.hpp"
+#include "camanim/base/text.hpp"
 #include "camanim/scene/scene.hpp"
 
 namespace camanim {
 
 namespace {
-
-bool is_index_text(const std::string& text) {
-  return !text.empty() && text.size() < 10 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-}
 
 // Marks every node below a node some channel of `clips` moves.
 std::vector<bool> moved_nodes(const Scene& scene, const std::vector<int>& clips) {
@@ -106,13 +103,7 @@ glm::dmat4 SceneAnimator::local_from_node(int node, double t) const {
       }
     }
   }
-  // The loader's order (gltf_nodes.cpp): T * R * S.
-  glm::dmat4 translate(1.0), scaling(1.0);
-  translate[3] = glm::dvec4(translation, 1.0);
-  scaling[0][0] = scale.x;
-  scaling[1][1] = scale.y;
-  scaling[2][2] = scale.z;
-  return translate * glm::mat4_cast(rotation) * scaling;
+  return trs_matrix(translation, rotation, scale);
 }
 
 glm::dmat4 SceneAnimator::world_from_node(int node, double t) const {
