@@ -60,20 +60,22 @@ std::vector<TransformStep> instance_time_steps(const std::function<glm::dmat4(do
   std::vector<glm::vec3> corners;
   for (int c = 0; c < 8; ++c)
     corners.emplace_back(c & 1 ? upper.x : lower.x, c & 2 ? upper.y : lower.y, c & 4 ? upper.z : lower.z);
-  std::vector<TransformStep> steps;
+  // The midpoints tested at one level are the new steps of the next ((k + 0.5) / n is
+  // exactly (2k + 1) / 2n), so each time is evaluated once.
+  std::vector<TransformStep> exact_steps{decompose_transform(exact(0.0)), decompose_transform(exact(1.0))};
+  std::vector<TransformStep> steps, midpoints;
   for (int intervals = 1;; intervals *= 2) {
-    steps.clear();
-    for (int k = 0; k <= intervals; ++k) {
-      steps.push_back(decompose_transform(exact(static_cast<double>(k) / intervals)));
-      // Neighbouring steps on one hemisphere: slerp then takes the short arc, in Embree as here.
-      if (k > 0 && glm::dot(steps[static_cast<std::size_t>(k - 1)].rotation, steps.back().rotation) < 0.0f)
-        steps.back().rotation = -steps.back().rotation;
-    }
+    steps = exact_steps;
+    // Neighbouring steps on one hemisphere: slerp then takes the short arc, in Embree as here.
+    for (std::size_t k = 1; k < steps.size(); ++k)
+      if (glm::dot(steps[k - 1].rotation, steps[k].rotation) < 0.0f) steps[k].rotation = -steps[k].rotation;
     if (2 * intervals + 1 > kMaxInstanceTimeSteps) return steps;
     double error = 0.0, size = 0.0;
+    midpoints.clear();
     for (int k = 0; k < intervals; ++k) {
       const double w = (k + 0.5) / intervals;
       const glm::dmat4 truth = exact(w);
+      midpoints.push_back(decompose_transform(truth));
       const glm::dmat4 approximation(compose_transform(interpolate_steps(steps, static_cast<float>(w))));
       const glm::dvec3 a(truth * glm::dvec4(glm::dvec3(lower), 1.0)), b(truth * glm::dvec4(glm::dvec3(upper), 1.0));
       size = std::max(size, glm::length(b - a));
@@ -83,6 +85,14 @@ std::vector<TransformStep> instance_time_steps(const std::function<glm::dmat4(do
       }
     }
     if (!(error > kMaxInstanceMotionError * size)) return steps;
+    std::vector<TransformStep> refined;
+    refined.reserve(exact_steps.size() + midpoints.size());
+    for (std::size_t k = 0; k < midpoints.size(); ++k) {
+      refined.push_back(exact_steps[k]);
+      refined.push_back(midpoints[k]);
+    }
+    refined.push_back(exact_steps.back());
+    exact_steps = std::move(refined);
   }
 }
 
