@@ -5,6 +5,8 @@
 #include <cmath>
 #include <optional>
 
+#include <emmintrin.h>
+
 #include "camanim/image/srgb.hpp"
 
 namespace camanim::render {
@@ -44,13 +46,31 @@ int wrap_texel(int index, int size, WrapMode mode) {
   return ((index % size) + size) % size;
 }
 
-glm::vec4 fetch(const MipLevel& level, std::size_t texel, bool srgb) {
-  const std::uint8_t* rgba = &level.rgba[texel * 4];
+// Texel reads in SSE2 (the x86-64 baseline), four channels at once: the same
+// IEEE operations as glm's scalar vec4 code (no FMA contraction on the
+// baseline), so lookups are bit-identical to it, without the call per texel.
+const std::array<float, 256>& unorm_table() {
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> values{};
+    for (int i = 0; i < 256; ++i) values[static_cast<std::size_t>(i)] = static_cast<float>(i) / 255.0f;
+    return values;
+  }();
+  return table;
+}
+
+inline __m128 fetch(const MipLevel& level, std::uint32_t texel, bool srgb) {
+  const std::uint8_t* rgba = &level.rgba[static_cast<std::size_t>(texel) * 4];
+  const auto& unorm = unorm_table();
   if (srgb) {
     const auto& table = srgb_table();
-    return {table[rgba[0]], table[rgba[1]], table[rgba[2]], static_cast<float>(rgba[3]) / 255.0f};
+    return _mm_setr_ps(table[rgba[0]], table[rgba[1]], table[rgba[2]], unorm[rgba[3]]);
   }
-  return glm::vec4(rgba[0], rgba[1], rgba[2], rgba[3]) / 255.0f;
+  return _mm_setr_ps(unorm[rgba[0]], unorm[rgba[1]], unorm[rgba[2]], unorm[rgba[3]]);
+}
+
+// glm::mix(a, b, t): a * (1 - t) + b * t.
+inline __m128 mix(__m128 a, __m128 b, float t) {
+  return _mm_add_ps(_mm_mul_ps(a, _mm_set1_ps(1.0f - t)), _mm_mul_ps(b, _mm_set1_ps(t)));
 }
 
 // One nearest or bilinear read of one level.
@@ -80,11 +100,11 @@ TexelPlan::Read plan_read(const MipLevel& level, int level_index, const TextureR
   return read;
 }
 
-glm::vec4 read_level(const MipLevel& level, const TexelPlan::Read& read, bool srgb) {
+inline __m128 read_level(const MipLevel& level, const TexelPlan::Read& read, bool srgb) {
   if (read.nearest) return fetch(level, read.texels[0], srgb);
-  const glm::vec4 top = glm::mix(fetch(level, read.texels[0], srgb), fetch(level, read.texels[1], srgb), read.tx);
-  const glm::vec4 bottom = glm::mix(fetch(level, read.texels[2], srgb), fetch(level, read.texels[3], srgb), read.tx);
-  return glm::mix(top, bottom, read.ty);
+  const __m128 top = mix(fetch(level, read.texels[0], srgb), fetch(level, read.texels[1], srgb), read.tx);
+  const __m128 bottom = mix(fetch(level, read.texels[2], srgb), fetch(level, read.texels[3], srgb), read.tx);
+  return mix(top, bottom, read.ty);
 }
 
 // A lookup at a continuous level of detail, as the sampler's mipmap mode reads it.
@@ -107,10 +127,16 @@ TexelPlan::Probe plan_probe(const MipPyramid& pyramid, const TextureRef& ref, gl
   return probe;
 }
 
-glm::vec4 read_probe(const MipPyramid& pyramid, const TexelPlan::Probe& probe, bool srgb) {
-  const glm::vec4 sharp = read_level(pyramid.level(probe.sharp.level), probe.sharp, srgb);
+inline __m128 read_probe(const MipPyramid& pyramid, const TexelPlan::Probe& probe, bool srgb) {
+  const __m128 sharp = read_level(pyramid.level(probe.sharp.level), probe.sharp, srgb);
   if (probe.blend <= 0.0f) return sharp;
-  return glm::mix(sharp, read_level(pyramid.level(probe.coarse.level), probe.coarse, srgb), probe.blend);
+  return mix(sharp, read_level(pyramid.level(probe.coarse.level), probe.coarse, srgb), probe.blend);
+}
+
+glm::vec4 to_vec4(__m128 v) {
+  glm::vec4 result;
+  _mm_storeu_ps(&result.x, v);
+  return result;
 }
 
 bool same_transform(const std::optional<UvTransform>& a, const std::optional<UvTransform>& b) {
@@ -187,11 +213,11 @@ TexelPlan TextureSet::plan(const TextureRef& ref, glm::vec2 uv, const UvFootprin
 glm::vec4 TextureSet::read(const TextureRef& ref, const TexelPlan& plan, bool srgb) const {
   if (plan.white) return glm::vec4(1.0f);
   const MipPyramid& pyramid = this->pyramid(ref, srgb);
-  if (plan.probes == 1) return read_probe(pyramid, plan.probe[0], srgb);
+  if (plan.probes == 1) return to_vec4(read_probe(pyramid, plan.probe[0], srgb));
   const float inverse = 1.0f / static_cast<float>(plan.probes);
-  glm::vec4 sum(0.0f);
-  for (int i = 0; i < plan.probes; ++i) sum += read_probe(pyramid, plan.probe[static_cast<std::size_t>(i)], srgb);
-  return sum * inverse;
+  __m128 sum = _mm_setzero_ps();
+  for (int i = 0; i < plan.probes; ++i) sum = _mm_add_ps(sum, read_probe(pyramid, plan.probe[static_cast<std::size_t>(i)], srgb));
+  return to_vec4(_mm_mul_ps(sum, _mm_set1_ps(inverse)));
 }
 
 glm::vec4 TextureSet::sample(const TextureRef& ref, glm::vec2 uv, const UvFootprint& footprint, bool srgb) const {
