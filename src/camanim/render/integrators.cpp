@@ -165,12 +165,12 @@ DirectLight direct_light(const RenderScene& scene, const SurfacePoint& surface, 
 }
 
 // The camera ray's first surface, or nullopt when it escapes.
-std::optional<SurfacePoint> first_surface(const RenderScene& scene, const CameraRay& ray, const RayFootprint& footprint,
+std::optional<SurfacePoint> first_surface(const RenderScene& scene, const CameraRay& ray, const CameraFootprint& footprint,
                                           std::uint64_t& rays) {
   TraceHit hit;
   ++rays;
   if (!scene.tracer().intersect(ray.origin, ray.direction, 0.0f, kInfinity, hit, ray.time)) return std::nullopt;
-  return resolve_surface(scene.geometry(), hit, ray.direction, footprint);
+  return resolve_surface(scene.geometry(), hit, ray.direction, footprint.get());
 }
 
 }  // namespace
@@ -185,9 +185,9 @@ glm::vec3 offset_origin(const glm::vec3& point, const glm::vec3& normal) {
 }
 
 RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& settings, const CameraRay& camera_ray,
-                             const RayFootprint& camera_footprint, SampleStream& rng, std::uint64_t& rays) {
+                             const CameraFootprint& camera_footprint, SampleStream& rng, std::uint64_t& rays) {
   RadianceResult result;
-  RayFootprint footprint = camera_footprint;
+  RayFootprint footprint;  // the camera ray's once it hits, then each bounce's
   glm::vec3 throughput(1.0f);
   glm::vec3 origin = camera_ray.origin;
   glm::vec3 direction = camera_ray.direction;
@@ -233,7 +233,10 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
       add(throughput * sky * weight, bounce);
       break;
     }
-    if (bounce == 0) result.hit = true;
+    if (bounce == 0) {
+      result.hit = true;
+      footprint = camera_footprint.get();
+    }
     const SurfacePoint surface = resolve_surface(scene.geometry(), hit, direction, footprint);
 
     if (max_component(surface.emission) > 0.0f) {
@@ -305,7 +308,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
 }
 
 RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                           const RayFootprint& footprint, SampleStream& rng, std::uint64_t& rays) {
+                           const CameraFootprint& footprint, SampleStream& rng, std::uint64_t& rays) {
   RadianceResult result;
   const std::optional<SurfacePoint> found = first_surface(scene, ray, footprint, rays);
   if (!found) {

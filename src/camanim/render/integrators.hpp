@@ -38,9 +38,9 @@ struct RadianceResult {
 
 // `footprint` is the camera ray's, for texture filtering (ray_footprint.hpp).
 RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                             const RayFootprint& footprint, SampleStream& rng, std::uint64_t& rays);
+                             const CameraFootprint& footprint, SampleStream& rng, std::uint64_t& rays);
 RadianceResult radiance_ao(const RenderScene& scene, const RenderSettings& settings, const CameraRay& ray,
-                           const RayFootprint& footprint, SampleStream& rng, std::uint64_t& rays);
+                           const CameraFootprint& footprint, SampleStream& rng, std::uint64_t& rays);
 
 // Offsets a ray origin off a surface along its geometric normal, scaled to the coordinates' magnitude.
 glm::vec3 offset_origin(const glm::vec3& point, const glm::vec3& normal);

@@ -73,11 +73,13 @@ void PixelKernel::add_samples(int x, int y, int first, int end, SampleSums& sums
             ? CameraRay{pinhole_.origin, pinhole_.direction(static_cast<float>(x) + 0.5f + offset.x,
                                                             static_cast<float>(y) + 0.5f + offset.y)}
             : sample_ray({x + 0.5 + static_cast<double>(offset.x), y + 0.5 + static_cast<double>(offset.y)}, rng, ray_footprint);
-    if (!motion_) ray_footprint = footprint(ray.direction);
+    // Without motion the footprint is the frame spread's, computed only if the ray hits.
+    const CameraFootprint camera_footprint =
+        motion_ ? CameraFootprint(ray_footprint) : CameraFootprint(spread_, ray.direction);
     RadianceResult result;
     switch (settings_->integrator) {
-      case Integrator::path: result = radiance_path(*scene_, *settings_, ray, ray_footprint, rng, sums.rays); break;
-      case Integrator::ao: result = radiance_ao(*scene_, *settings_, ray, ray_footprint, rng, sums.rays); break;
+      case Integrator::path: result = radiance_path(*scene_, *settings_, ray, camera_footprint, rng, sums.rays); break;
+      case Integrator::ao: result = radiance_ao(*scene_, *settings_, ray, camera_footprint, rng, sums.rays); break;
       case Integrator::preview:   // 4 x 4 blocks: preview_blocks.hpp
       case Integrator::eyelight: break;  // packets: see the eyelight blocks in renderer.cpp
     }

@@ -48,6 +48,21 @@ class CameraSpread {
   bool orthographic_;
 };
 
+// A camera ray's footprint, worked out only when its first hit asks for it (the
+// many camera rays that miss a small object never do): from the frame's spread
+// and the ray's direction, or given outright (moving cameras, thin lenses).
+class CameraFootprint {
+ public:
+  explicit CameraFootprint(const RayFootprint& given) : given_(given) {}
+  CameraFootprint(const CameraSpread& spread, const glm::vec3& direction) : spread_(&spread), direction_(direction) {}
+  RayFootprint get() const { return spread_ ? spread_->footprint(direction_) : given_; }
+
+ private:
+  RayFootprint given_;
+  const CameraSpread* spread_ = nullptr;
+  glm::vec3 direction_{0.0f};
+};
+
 // CameraSpread(camera, scale).footprint(direction).
 RayFootprint camera_footprint(const FrameCamera& camera, const glm::vec3& direction, float scale);
 

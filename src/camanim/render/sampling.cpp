@@ -40,12 +40,12 @@ FilterSampler::FilterSampler() {
 
 namespace {
 
+// The byte swap is one instruction; three mask steps reverse the bits within each byte.
 std::uint32_t reverse_bits(std::uint32_t x) {
-  x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
-  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+  x = __builtin_bswap32(x);
   x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
-  x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
-  return (x >> 16) | (x << 16);
+  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+  return ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
 }
 
 // Laine and Karras' hash-based permutation: each bit depends only on lower bits.
@@ -110,12 +110,5 @@ glm::vec2 owen_sobol_2d(std::uint32_t index, std::uint32_t seed) {
   return {to_unit(x), to_unit(y)};
 }
 
-float FilterSampler::sample(float u) const {
-  const float position = u * kTableSize;
-  const int index = std::min(kTableSize - 1, static_cast<int>(position));
-  const float fraction = position - static_cast<float>(index);
-  const auto k = static_cast<std::size_t>(index);
-  return inverse_cdf_[k] + fraction * (inverse_cdf_[k + 1] - inverse_cdf_[k]);
-}
 
 }  // namespace camanim::render

@@ -220,7 +220,14 @@ class FilterSampler {
  public:
   static constexpr float kRadius = 1.5f;
   FilterSampler();
-  float sample(float u) const;
+  // Inline: it runs twice for every camera sample.
+  float sample(float u) const {
+    const float position = u * kTableSize;
+    const int index = std::min(kTableSize - 1, static_cast<int>(position));
+    const float fraction = position - static_cast<float>(index);
+    const auto k = static_cast<std::size_t>(index);
+    return inverse_cdf_[k] + fraction * (inverse_cdf_[k + 1] - inverse_cdf_[k]);
+  }
   glm::vec2 sample(glm::vec2 u) const { return {sample(u.x), sample(u.y)}; }
 
  private:
