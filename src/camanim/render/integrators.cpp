@@ -49,7 +49,6 @@ class ApartLights {
       total_ += luminance(glm::max(unshadowed_[i], glm::vec3(0.0f)));
     }
   }
-  bool empty() const { return lights_.empty(); }
   bool uniform() const { return lights_.size() > kMaxLights; }
   // Sum of the luminance weights (0 when nothing lights the point; unknown when uniform()).
   float total() const { return total_; }
@@ -130,11 +129,14 @@ struct DirectLight {
 DirectLight direct_light(const RenderScene& scene, const SurfacePoint& surface, const ShadingBsdf& bsdf, const Frame& frame,
                          const glm::vec3& origin, SampleStream& rng, std::uint64_t& rays) {
   const LightSet& lights = scene.lights();
-  const ApartLights apart(scene, surface, bsdf, frame);
+  // Built only when some light is kept apart: its tables (kMaxLights samples) cost
+  // more to initialise than the rest of a vertex's direct light in most scenes.
+  std::optional<ApartLights> apart;
+  if (!lights.sampled_apart().empty()) apart.emplace(scene, surface, bsdf, frame);
   const float u_light = rng.get_1d(Slot::light_select);
   DirectLight result;
   if (!lights.uses_tree()) {
-    result.apart = apart.sample(surface, bsdf, frame, origin, u_light, rays, result.apart_specular);
+    if (apart) result.apart = apart->sample(surface, bsdf, frame, origin, u_light, rays, result.apart_specular);
     if (lights.has_sampled_lights()) {
       const float u_select = rng.get_1d(Slot::emitter_select);
       result.tree = one_tree_light(scene, surface, bsdf, frame, origin, 1.0f, u_select, rng.get_2d(Slot::emitter_point), rays,
@@ -142,23 +144,23 @@ DirectLight direct_light(const RenderScene& scene, const SurfacePoint& surface, 
     }
     return result;
   }
-  const bool apart_lights = !apart.empty() && (apart.uniform() || apart.total() > 0.0f);
+  const bool apart_lights = apart && (apart->uniform() || apart->total() > 0.0f);
   if (!lights.has_sampled_lights()) {
     result.tree_share = 0.0f;
   } else if (apart_lights) {  // the estimate is needed only to weigh the tree against other lights
     const float f_normal = luminance(bsdf.evaluate(glm::vec3(0.0f, 0.0f, 1.0f)).f_cos);
     const float tree_weight = lights.tree().estimate(surface.position, surface.geometric_normal) * std::max(f_normal, 1e-3f);
-    const float share = apart.uniform() ? 0.5f : tree_weight / (tree_weight + apart.total());
+    const float share = apart->uniform() ? 0.5f : tree_weight / (tree_weight + apart->total());
     result.tree_share = tree_weight > 0.0f ? std::clamp(share, kLeastShare, 1.0f - kLeastShare) : 0.0f;
   }
   if (u_light < result.tree_share) {
     const float u_select = rng.get_1d(Slot::emitter_select);
     result.tree = one_tree_light(scene, surface, bsdf, frame, origin, result.tree_share, u_select,
                                  rng.get_2d(Slot::emitter_point), rays, result.tree_specular);
-  } else {
+  } else if (apart) {
     const float apart_share = 1.0f - result.tree_share;
     const float u = std::min((u_light - result.tree_share) / apart_share, 0x1.fffffep-1f);
-    result.apart = apart.sample(surface, bsdf, frame, origin, u, rays, result.apart_specular) / apart_share;
+    result.apart = apart->sample(surface, bsdf, frame, origin, u, rays, result.apart_specular) / apart_share;
     result.apart_specular /= apart_share;
   }
   return result;
