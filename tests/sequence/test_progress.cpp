@@ -93,6 +93,13 @@ TEST_CASE("progress: summary without a terminal and with no frames", "[unit][pro
   ProgressReporter none(0, empty, true, time.clock());
   none.finish();
   CHECK(empty.str() == "0 frames in 0:00 (0.00 s/frame, 0.0 Mrays/s)\n");
+  std::ostringstream short_frame;
+  {
+    ProgressReporter progress(1, short_frame, false, time.clock());
+    progress.frame_done(0, 0, 0.1234, 4e6);
+    progress.finish();
+  }
+  CHECK_THAT(short_frame.str(), Catch::EndsWith("(0.123 s/frame, 32.4 Mrays/s)\n"));
 }
 
 TEST_CASE("progress: the default clock is a real one", "[unit][progress]") {

@@ -126,7 +126,8 @@ void ProgressReporter::finish(std::string_view destination) {
   const double elapsed = clock_() - start_;
   const double per_frame = frames_done_ > 0 ? render_seconds_ / frames_done_ : 0.0;
   char per_frame_text[32];
-  std::snprintf(per_frame_text, sizeof per_frame_text, "%.2f", per_frame);
+  // Three decimals below a second, so that short frames (benchmarks) keep three digits.
+  std::snprintf(per_frame_text, sizeof per_frame_text, per_frame > 0.0 && per_frame < 1.0 ? "%.3f" : "%.2f", per_frame);
   out_ << frames_done_ << (frames_done_ == 1 ? " frame" : " frames") << " in " << format_duration(elapsed)
        << " (" << per_frame_text << " s/frame, " << mrays_per_second(rays_, render_seconds_) << " Mrays/s)";
   if (!destination.empty()) out_ << ", written to " << destination;
