@@ -6,10 +6,18 @@
 //     mean |frame t - frame t+1 reprojected into t| over the pixels that pass the
 //     reprojection tests, with depth, normals and albedo from --features (default:
 //     the sequence itself, which then needs the denoise AOVs)
+//   denoise_quality ghosting PATTERN CENTRE RADIUS REF.exr A.exr [B.exr ...]
+//     relative MSE of each image against the reference over the disoccluded pixels
+//     of frame CENTRE of PATTERN (a sequence with the denoise AOVs): surface
+//     pixels whose point lies inside the image of a frame within RADIUS but is
+//     hidden there (no reprojection tap passes the tests), and over the others
 //   denoise_quality split FRAME.exr
 //     the specular share of the colour and the largest |diffuse + specular - colour|
 //     of a frame rendered with the diffuse / specular AOVs
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -74,6 +82,60 @@ double flicker(const std::string& pattern, const std::string& features_pattern, 
   return count > 0 ? total / static_cast<double>(count) : 0.0;
 }
 
+denoise::FeatureFrame features_of(const std::string& file) {
+  const denoise::StoredFrame stored = denoise::read_stored_frame(file);
+  const FrameBuffer& buffer = stored.buffer;
+  return denoise::make_feature_frame(buffer, denoise::camera_from_metadata(stored.metadata, buffer.width, buffer.height),
+                                     stored.transparent, file);
+}
+
+// 1 where a surface pixel of `centre` is in view but hidden in a neighbour (above).
+std::vector<std::uint8_t> disocclusion_mask(const std::string& pattern, int centre, int radius) {
+  const denoise::FeatureFrame target = features_of(frame_output_path(pattern, centre).string());
+  std::vector<std::uint8_t> mask(target.pixels(), 0);
+  for (int frame = centre - radius; frame <= centre + radius; ++frame) {
+    const std::filesystem::path file = frame_output_path(pattern, frame);
+    if (frame == centre || !std::filesystem::exists(file)) continue;
+    const denoise::FeatureFrame source = features_of(file.string());
+    const denoise::ReprojectionTaps taps = denoise::reprojection_taps(target, source, {});
+    for (int y = 0; y < target.height; ++y)
+      for (int x = 0; x < target.width; ++x) {
+        const auto p = static_cast<std::size_t>(y * target.width + x);
+        if (!target.surface(p) || taps.taps[p].count > 0) continue;
+        const Ray ray = generate_ray(target.camera, {x + 0.5, y + 0.5});
+        const glm::dvec3 point = ray.origin + ray.direction * static_cast<double>(target.depth[p]);
+        const std::optional<Projected> projected = project_point(source.camera, point);
+        if (projected && projected->pixel.x >= 1.0 && projected->pixel.y >= 1.0 && projected->pixel.x <= source.width - 1.0 &&
+            projected->pixel.y <= source.height - 1.0)
+          mask[p] = 1;
+      }
+  }
+  return mask;
+}
+
+void print_ghosting(const std::string& pattern, int centre, int radius, const std::string& reference,
+                    const std::vector<std::string>& images) {
+  const std::vector<std::uint8_t> mask = disocclusion_mask(pattern, centre, radius);
+  const LinearImage ref = read_linear_image(reference);
+  const std::size_t hidden = static_cast<std::size_t>(std::count(mask.begin(), mask.end(), 1));
+  std::printf("disoccluded pixels %zu of %zu\n", hidden, mask.size());
+  for (const std::string& file : images) {
+    const LinearImage image = read_linear_image(file);
+    if (image.width != ref.width || image.height != ref.height || mask.size() != static_cast<std::size_t>(ref.width * ref.height))
+      throw std::runtime_error(file + ": size differs from the reference or the sequence");
+    std::array<double, 2> sum{0.0, 0.0};
+    for (std::size_t p = 0; p < mask.size(); ++p)
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double r = ref.pixels[p * static_cast<std::size_t>(ref.channels) + c];
+        const double a = image.pixels[p * static_cast<std::size_t>(image.channels) + c];
+        sum[mask[p]] += (a - r) * (a - r) / (r * r + 0.01);
+      }
+    const auto mean = [](double total, std::size_t n) { return n > 0 ? total / static_cast<double>(3 * n) : 0.0; };
+    std::printf("relmse %s disoccluded %.6g others %.6g\n", file.c_str(), mean(sum[1], hidden),
+                mean(sum[0], mask.size() - hidden));
+  }
+}
+
 void print_split(const std::string& file) {
   const FrameBuffer buffer = denoise::read_stored_frame(file).buffer;
   if (buffer.specular.empty() || buffer.diffuse.empty()) throw std::runtime_error(file + ": no diffuse / specular channels");
@@ -108,12 +170,21 @@ int main(int argc, char** argv) {
   std::string split_file;
   CLI::App* split_cmd = app.add_subcommand("split", "specular share and diffuse + specular - colour of one frame");
   split_cmd->add_option("FRAME", split_file)->required();
+  int centre = 0, radius = 4;
+  CLI::App* ghost_cmd = app.add_subcommand("ghosting", "relative MSE over the pixels disoccluded within the window");
+  ghost_cmd->add_option("PATTERN", pattern)->required();
+  ghost_cmd->add_option("CENTRE", centre)->required();
+  ghost_cmd->add_option("RADIUS", radius)->required();
+  ghost_cmd->add_option("REF", reference)->required();
+  ghost_cmd->add_option("IMAGES", images)->required();
   CLI11_PARSE(app, argc, argv);
   try {
     if (*error) {
       const LinearImage ref = read_linear_image(reference);
       for (const std::string& image : images)
         std::printf("relmse %s %.6g\n", image.c_str(), relative_mse(ref, read_linear_image(image)));
+    } else if (*ghost_cmd) {
+      print_ghosting(pattern, centre, radius, reference, images);
     } else if (*split_cmd) {
       print_split(split_file);
     } else {

@@ -39,21 +39,36 @@ std::string describe_denoise_settings(const DenoiseSettings& settings) {
 
 namespace {
 
-// `signal` of the centre averaged with the neighbours' (both halves apart, so
-// they stay independent), its variance measured again from the two results.
-HalfSignal accumulate_halves(const FeatureFrame& centre, const HalfSignal& signal,
-                             const std::vector<const FeatureFrame*>& frames, const std::vector<const HalfSignal*>& signals,
-                             const TemporalSettings& settings, std::vector<std::uint8_t>* reused) {
-  HalfSignal result;
-  for (std::vector<glm::vec3> HalfSignal::*half : {&HalfSignal::a, &HalfSignal::b}) {
-    std::vector<Signal> others;
-    for (const HalfSignal* other : signals) others.push_back({&(other->*half), &other->variance});
-    AccumulatedSignal accumulated = accumulate_signal(centre, {&(signal.*half), &signal.variance}, frames, others, settings);
-    result.*half = std::move(accumulated.value);
-    if (reused && half == &HalfSignal::a) *reused = std::move(accumulated.reused);
+// Each of `signals` of the centre averaged with the neighbours' (both halves
+// apart, so they stay independent), under its own view-angle limit, every
+// neighbour reprojected once; each variance measured again from the two results.
+// `reused` receives the frames taken per pixel by the first signal's half a.
+std::vector<HalfSignal> accumulate_halves(const FeatureFrame& centre, const std::vector<const HalfSignal*>& signals,
+                                          const std::vector<float>& max_view_angles_degrees,
+                                          const std::vector<const FeatureFrame*>& frames,
+                                          const std::vector<std::vector<const HalfSignal*>>& neighbour_signals,
+                                          const TemporalSettings& settings, std::vector<std::uint8_t>* reused) {
+  std::vector<Signal> centre_halves;
+  std::vector<float> angles;
+  for (std::size_t s = 0; s < signals.size(); ++s)
+    for (std::vector<glm::vec3> HalfSignal::*half : {&HalfSignal::a, &HalfSignal::b}) {
+      centre_halves.push_back({&(signals[s]->*half), &signals[s]->variance});
+      angles.push_back(max_view_angles_degrees[s]);
+    }
+  std::vector<std::vector<Signal>> others(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    for (const HalfSignal* other : neighbour_signals[i])
+      for (std::vector<glm::vec3> HalfSignal::*half : {&HalfSignal::a, &HalfSignal::b})
+        others[i].push_back({&(other->*half), &other->variance});
+  std::vector<AccumulatedSignal> accumulated = accumulate_signals(centre, centre_halves, angles, frames, others, settings);
+  std::vector<HalfSignal> results(signals.size());
+  for (std::size_t s = 0; s < signals.size(); ++s) {
+    results[s].a = std::move(accumulated[2 * s].value);
+    results[s].b = std::move(accumulated[2 * s + 1].value);
+    results[s].variance = half_variance(centre, results[s]);
   }
-  result.variance = half_variance(centre, result);
-  return result;
+  if (reused) *reused = std::move(accumulated.front().reused);
+  return results;
 }
 
 std::vector<glm::vec3> filter_signal(const FeatureFrame& frame, const HalfSignal& signal, const DenoiseSettings& settings) {
@@ -108,18 +123,24 @@ DenoisedFrame denoise_input(const DenoiseInput& centre, const FrameBuffer& origi
     filtered_diffuse = filter_signal(frame, centre.split->diffuse, settings);
     filtered_specular = filter_signal(frame, centre.split->specular, settings);
   } else {
-    TemporalSettings any_angle = settings.temporal;  // diffuse light does not depend on the view
-    any_angle.max_view_angle_degrees = 180.0f;
+    // Diffuse light does not depend on the view; specular light is reused within its angle, if at all.
+    const bool reuse_specular = settings.specular_view_angle_degrees > 0.0f;
+    std::vector<const HalfSignal*> signals{&centre.split->diffuse};
+    std::vector<float> angles{180.0f};
+    if (reuse_specular) {
+      signals.push_back(&centre.split->specular);
+      angles.push_back(settings.specular_view_angle_degrees);
+    }
+    std::vector<std::vector<const HalfSignal*>> neighbour_signals;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      neighbour_signals.push_back({diffuse[i]});
+      if (reuse_specular) neighbour_signals.back().push_back(specular[i]);
+    }
     std::vector<std::uint8_t> reused;
-    filtered_diffuse =
-        filter_signal(frame, accumulate_halves(frame, centre.split->diffuse, frames, diffuse, any_angle, &reused), settings);
-    TemporalSettings specular_angle = settings.temporal;
-    specular_angle.max_view_angle_degrees = settings.specular_view_angle_degrees;
-    filtered_specular =
-        settings.specular_view_angle_degrees > 0.0f
-            ? filter_signal(frame, accumulate_halves(frame, centre.split->specular, frames, specular, specular_angle, nullptr),
-                            settings)
-            : filter_signal(frame, centre.split->specular, settings);
+    const std::vector<HalfSignal> accumulated =
+        accumulate_halves(frame, signals, angles, frames, neighbour_signals, settings.temporal, &reused);
+    filtered_diffuse = filter_signal(frame, accumulated[0], settings);
+    filtered_specular = filter_signal(frame, reuse_specular ? accumulated[1] : centre.split->specular, settings);
     result.mean_frames_reused = mean_reused(frame, reused);
   }
   result.buffer = remodulate_split(frame, filtered_diffuse, filtered_specular, original);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 namespace camanim::denoise {
@@ -12,7 +13,6 @@ namespace camanim::denoise {
 namespace {
 
 constexpr int kDims = 10;  // 1, normal (3), albedo (3), depth, screen x, y
-constexpr int kTriangle = kDims * (kDims + 1) / 2;
 constexpr int kMaxCandidates = 2;
 // Ridge on the non-constant terms, relative to the sum of weights: keeps the fit
 // solvable in flat windows (constant features) at no visible bias.
@@ -23,49 +23,69 @@ constexpr float kMaxDistance = 9.2f;
 // (chosen by measured error, docs/denoise.md: 0.00823 without, 0.00748 at 0.05,
 // 0.00759 at 0.2).
 constexpr float kGuideVarianceFloor = 0.05f;
+// The tiles whose patch terms are shared (TileDistances).
+constexpr int kTileWidth = 32, kTileHeight = 4;
 
-using Features = std::array<float, kDims>;
+// Four floats, one SSE register: the compiler's vector extension, whose
+// arithmetic is lane by lane, so sums come out exactly as in scalar code.
+using Float4 = float __attribute__((vector_size(16)));
+constexpr std::size_t kChunks = 3;  // the features (kDims) padded with zeros to 3 x 4
 
-// The weighted normal equations X^T W X beta = X^T W y of one fit; the matrix
-// as its packed upper triangle, row by row.
-struct NormalEquations {
-  std::array<float, kTriangle> matrix{};
-  std::array<glm::vec3, kDims> right{};
-
-  void add(const Features& x, float weight, const glm::vec3& value) {
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < kDims; ++i) {
-      const float wi = weight * x[i];
-      for (std::size_t j = i; j < kDims; ++j) matrix[k++] += wi * x[j];
-      right[i] += wi * value;
-    }
-  }
+// The weighted normal matrix X^T W X of one fit as full rows of the padded
+// features; only the upper triangle (j >= i) is computed and read, its entries
+// the sums, in tap order, of (w x_i) x_j.
+struct NormalMatrix {
+  std::array<std::array<Float4, kChunks>, kDims> rows{};
+  float at(std::size_t i, std::size_t j) const { return rows[i][j / 4][j % 4]; }
 };
 
-// Solves the ridge-regularised normal equations by a fixed-size Cholesky
-// factorisation in double; the constant term of the fit, or the weighted mean
-// when the system is singular.
-glm::vec3 solve_constant_term(const NormalEquations& system) {
-  std::array<std::array<double, kDims>, kDims> a{}, l{};
-  for (std::size_t i = 0, k = 0; i < kDims; ++i)
-    for (std::size_t j = i; j < kDims; ++j, ++k) a[i][j] = a[j][i] = static_cast<double>(system.matrix[k]);
-  const double total = a[0][0];
-  const double ridge = kRidge * total + 1e-12;
+// One right-hand side X^T W y of the normal equations (lanes: the colour, 0).
+struct NormalRight {
+  std::array<Float4, kDims> right{};
+  glm::vec3 at(std::size_t i) const { return {right[i][0], right[i][1], right[i][2]}; }
+};
+
+// The Cholesky factor of one ridge-regularised normal matrix, in double; shared
+// by every right-hand side fitted with the same weights.
+struct Factorised {
+  std::array<std::array<double, kDims>, kDims> l{};
+  double total = 0.0;  // the sum of weights
+  bool singular = false;
+};
+
+Factorised factorise(const NormalMatrix& system) {
+  std::array<std::array<double, kDims>, kDims> a{};
+  for (std::size_t i = 0; i < kDims; ++i)
+    for (std::size_t j = i; j < kDims; ++j) a[i][j] = a[j][i] = static_cast<double>(system.at(i, j));
+  Factorised result;
+  result.total = a[0][0];
+  const double ridge = kRidge * result.total + 1e-12;
   for (std::size_t i = 1; i < kDims; ++i) a[i][i] += ridge;
+  auto& l = result.l;
   for (std::size_t i = 0; i < kDims; ++i)
     for (std::size_t j = 0; j <= i; ++j) {
       double sum = a[i][j];
       for (std::size_t k = 0; k < j; ++k) sum -= l[i][k] * l[j][k];
       if (i == j) {
-        if (!(sum > 0.0)) return total > 0.0 ? system.right[0] / static_cast<float>(total) : glm::vec3(0.0f);
+        if (!(sum > 0.0)) {
+          result.singular = true;
+          return result;
+        }
         l[i][i] = std::sqrt(sum);
       } else {
         l[i][j] = sum / l[j][j];
       }
     }
+  return result;
+}
+
+// The constant term of the fit, or the weighted mean when the system is singular.
+glm::vec3 constant_term(const Factorised& factor, const NormalRight& system) {
+  if (factor.singular) return factor.total > 0.0 ? system.at(0) / static_cast<float>(factor.total) : glm::vec3(0.0f);
+  const auto& l = factor.l;
   glm::dvec3 z[kDims];
   for (std::size_t i = 0; i < kDims; ++i) {  // L z = b
-    glm::dvec3 sum(system.right[i]);
+    glm::dvec3 sum(system.at(i));
     for (std::size_t k = 0; k < i; ++k) sum -= l[i][k] * z[k];
     z[i] = sum / l[i][i];
   }
@@ -102,7 +122,15 @@ Candidates candidates_of(const NforSettings& settings) {
   return result;
 }
 
-// d2(p, q) at k = 1 (the header's formula).
+// One pixel pair's term of d2(p, q) at k = 1 (the header's formula).
+inline float patch_term(const glm::vec3& up, const glm::vec3& uq, float vp, float vq) {
+  const glm::vec3 d = up - uq;
+  return (glm::dot(d, d) - 3.0f * (vp + std::min(vp, vq))) / (1e-10f + vp + vq);
+}
+
+float patch_normaliser(int f) { return 3.0f * static_cast<float>((2 * f + 1) * (2 * f + 1)); }
+
+// d2(p, q) at k = 1, patches clamped at the image border.
 float patch_distance(const FeatureFrame& frame, const Guide& guide, int x, int y, int qx, int qy, int f) {
   const int width = frame.width, height = frame.height;
   const std::vector<glm::vec3>& u = *guide.value;
@@ -113,75 +141,213 @@ float patch_distance(const FeatureFrame& frame, const Guide& guide, int x, int y
     for (int ox = -f; ox <= f; ++ox) {
       const auto pp = static_cast<std::size_t>(py + std::clamp(x + ox, 0, width - 1));
       const auto qq = static_cast<std::size_t>(ty + std::clamp(qx + ox, 0, width - 1));
-      const glm::vec3 d = u[pp] - u[qq];
-      const float vp = v[pp], vq = v[qq];
-      distance += (glm::dot(d, d) - 3.0f * (vp + std::min(vp, vq))) / (1e-10f + vp + vq);
+      distance += patch_term(u[pp], u[qq], v[pp], v[qq]);
     }
   }
-  return distance / (3.0f * static_cast<float>((2 * f + 1) * (2 * f + 1)));
+  return distance / patch_normaliser(f);
 }
+
+// The window's taps as offsets from p, in scan order: the dense core, and beyond
+// it every stride-th row and column, each such tap standing for stride^2 pixels.
+struct Tap {
+  int dx, dy;
+  float weight;
+  bool outer;
+};
+
+std::vector<Tap> window_taps(const NforSettings& settings) {
+  const int r = settings.radius, stride = std::max(1, settings.stride), dense = settings.dense_radius;
+  std::vector<Tap> taps;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const bool outer = std::max(std::abs(dx), std::abs(dy)) > dense;
+      if (outer && (dx % stride != 0 || dy % stride != 0)) continue;
+      taps.push_back({dx, dy, outer ? static_cast<float>(stride * stride) : 1.0f, outer});
+    }
+  return taps;
+}
+
+// A tile of pixels and, per guide and tap, the patch terms of every pixel s of
+// the tile grown by the patch radius: term(s, s + tap). The patch distance of a
+// pixel whose patches lie inside the image is the sum of nine of them, in the
+// order patch_distance() adds them, so it is bit-identical to patch_distance()
+// at a ninth of the cost (each term is shared by the nine patches holding it).
+struct TileDistances {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // the tile [x0, x1) x [y0, y1)
+  int f = 1, span = 0, rows = 0;       // the grown tile's width and height
+  std::vector<float> terms;            // [guide][tap][row][column]
+
+  void compute(const FeatureFrame& frame, const std::array<Guide, 2>& guides, int guide_count, const std::vector<Tap>& taps) {
+    span = x1 - x0 + 2 * f;
+    rows = y1 - y0 + 2 * f;
+    const std::size_t plane = static_cast<std::size_t>(span * rows);
+    terms.resize(plane * taps.size() * static_cast<std::size_t>(guide_count));
+    for (int g = 0; g < guide_count; ++g) {
+      const std::vector<glm::vec3>& u = *guides[static_cast<std::size_t>(g)].value;
+      const std::vector<float>& v = *guides[static_cast<std::size_t>(g)].variance;
+      for (std::size_t t = 0; t < taps.size(); ++t) {
+        float* out = terms.data() + (static_cast<std::size_t>(g) * taps.size() + t) * plane;
+        // Only pairs with both pixels in the image; the others are never read.
+        const int sy0 = std::max({y0 - f, 0, -taps[t].dy}), sy1 = std::min({y1 + f, frame.height, frame.height - taps[t].dy});
+        const int sx0 = std::max({x0 - f, 0, -taps[t].dx}), sx1 = std::min({x1 + f, frame.width, frame.width - taps[t].dx});
+        const int shift = taps[t].dy * frame.width + taps[t].dx;
+        for (int sy = sy0; sy < sy1; ++sy) {
+          float* row = out + static_cast<std::size_t>((sy - (y0 - f)) * span);
+          for (int sx = sx0; sx < sx1; ++sx) {
+            const auto s = static_cast<std::size_t>(sy * frame.width + sx);
+            const auto q = static_cast<std::size_t>(static_cast<int>(s) + shift);
+            row[sx - (x0 - f)] = patch_term(u[s], u[q], v[s], v[q]);
+          }
+        }
+      }
+    }
+  }
+
+  // d2(p, p + taps[t]) under guide g; the patches of p and q must lie inside the image.
+  float distance(std::size_t g, std::size_t t, std::size_t tap_count, int x, int y) const {
+    const float* plane = terms.data() + (g * tap_count + t) * static_cast<std::size_t>(span * rows);
+    float sum = 0.0f;
+    for (int oy = -f; oy <= f; ++oy) {
+      const float* row = plane + static_cast<std::size_t>((y + oy - (y0 - f)) * span + (x - (x0 - f)));
+      for (int ox = -f; ox <= f; ++ox) sum += row[ox];
+    }
+    return sum / patch_normaliser(f);
+  }
+};
 
 // Per candidate, the fits of the two halves at one pixel.
 struct PixelFits {
   std::array<glm::vec3, kMaxCandidates> a{}, b{};
 };
 
+constexpr std::size_t kMaxSystems = 2 * kMaxCandidates;
+
+// The taps of one pixel's window that take part in a fit: their features, the
+// weight of each system (0 where a system leaves the tap out) and the halves'
+// values. Gathered first so that each sum of the normal equations is then
+// accumulated in registers over all taps, in tap order.
+struct GatheredTaps {
+  std::size_t count = 0;
+  std::vector<std::array<Float4, kChunks>> features;
+  std::array<std::vector<float>, kMaxSystems> weights;
+  std::array<std::vector<Float4>, 2> values;
+
+  void reserve(std::size_t taps) {
+    features.resize(taps);
+    for (std::vector<float>& w : weights) w.resize(taps);
+    for (std::vector<Float4>& v : values) v.resize(taps);
+  }
+};
+
+// Row i of the normal matrix of the system with weights `weight`, from chunk
+// First on (the upper triangle), and its right-hand sides for `Halves` halves
+// from first_half on; the sums are kept in registers over the taps.
+template <std::size_t First, std::size_t Halves>
+void accumulate_row(const GatheredTaps& gathered, const float* weight, std::size_t i, std::size_t first_half,
+                    NormalMatrix& matrix, std::array<NormalRight, 2>& rights) {
+  Float4 sum0{}, sum1{}, sum2{}, right0{}, right1{};
+  const Float4* values0 = gathered.values[first_half].data();
+  const Float4* values1 = gathered.values[Halves > 1 ? first_half + 1 : first_half].data();
+  for (std::size_t t = 0; t < gathered.count; ++t) {
+    const std::array<Float4, kChunks>& x = gathered.features[t];
+    const float wi = weight[t] * x[i / 4][i % 4];
+    if constexpr (First == 0) sum0 += wi * x[0];
+    if constexpr (First <= 1) sum1 += wi * x[1];
+    sum2 += wi * x[2];
+    right0 += wi * values0[t];
+    if constexpr (Halves > 1) right1 += wi * values1[t];
+  }
+  if constexpr (First == 0) matrix.rows[i][0] = sum0;
+  if constexpr (First <= 1) matrix.rows[i][1] = sum1;
+  matrix.rows[i][2] = sum2;
+  rights[first_half].right[i] = right0;
+  if constexpr (Halves > 1) rights[first_half + 1].right[i] = right1;
+}
+
+// The normal matrix of `system` and its right-hand sides for `halves` (1 or 2) halves from first_half on.
+template <std::size_t Halves>
+void accumulate_system(const GatheredTaps& gathered, std::size_t system, std::size_t first_half, NormalMatrix& matrix,
+                       std::array<NormalRight, 2>& rights) {
+  const float* weight = gathered.weights[system].data();
+  for (std::size_t i = 0; i < 4; ++i) accumulate_row<0, Halves>(gathered, weight, i, first_half, matrix, rights);
+  for (std::size_t i = 4; i < 8; ++i) accumulate_row<1, Halves>(gathered, weight, i, first_half, matrix, rights);
+  for (std::size_t i = 8; i < kDims; ++i) accumulate_row<2, Halves>(gathered, weight, i, first_half, matrix, rights);
+}
+
 // The fits at (x, y) of both halves of `signal`, half a weighted by guides[0] and
-// half b by guides[1] (the same guide when `shared`), for every candidate bandwidth.
+// half b by guides[1] (the same guide when `shared`: then both halves share the
+// normal matrix and its factorisation), for every candidate bandwidth.
 PixelFits fit_pixel(const FeatureFrame& frame, const HalfSignal& signal, const std::array<Guide, 2>& guides, bool shared,
-                    const Candidates& candidates, int x, int y, const NforSettings& settings) {
+                    const Candidates& candidates, const std::vector<Tap>& taps, const TileDistances& tile,
+                    GatheredTaps& gathered, int x, int y, const NforSettings& settings) {
   const int width = frame.width, height = frame.height;
   const int r = settings.radius, f = settings.patch_radius;
   const auto p = static_cast<std::size_t>(y * width + x);
   const bool surface = frame.surface(p);
   const float inverse_span = 1.0f / static_cast<float>(r + 1);
-  std::array<std::array<NormalEquations, kMaxCandidates>, 2> systems;
-  const std::array<const std::vector<glm::vec3>*, 2> targets{&signal.a, &signal.b};
-  const int stride = std::max(1, settings.stride), dense = settings.dense_radius;
-  const auto sparse_weight = static_cast<float>(stride * stride);
-  for (int qy = std::max(0, y - r); qy <= std::min(height - 1, y + r); ++qy)
-    for (int qx = std::max(0, x - r); qx <= std::min(width - 1, x + r); ++qx) {
-      const int dx = qx - x, dy = qy - y;
-      // Beyond the dense core only every stride-th row and column, each tap
-      // standing for stride^2 pixels.
-      const bool outer = std::max(std::abs(dx), std::abs(dy)) > dense;
-      if (outer && (dx % stride != 0 || dy % stride != 0)) continue;
-      const auto q = static_cast<std::size_t>(qy * width + qx);
-      if (frame.surface(q) != surface) continue;
-      std::array<float, 2> distance{0.0f, 0.0f};
-      if (q != p) {
-        distance[0] = patch_distance(frame, guides[0], x, y, qx, qy, f);
-        distance[1] = shared ? distance[0] : patch_distance(frame, guides[1], x, y, qx, qy, f);
-        if (std::min(distance[0], distance[1]) * candidates.smallest_inverse_k2 > kMaxDistance) continue;
-      }
-      Features features{};
-      features[0] = 1.0f;
-      if (surface) {
-        const glm::vec3 dn = frame.normal[q] - frame.normal[p], da = frame.albedo[q] - frame.albedo[p];
-        for (int c = 0; c < 3; ++c) {
-          features[static_cast<std::size_t>(1 + c)] = dn[c];
-          features[static_cast<std::size_t>(4 + c)] = da[c];
-        }
-        features[7] = std::clamp((frame.depth[q] - frame.depth[p]) / frame.depth[p], -1.0f, 1.0f);
-      }
-      features[8] = static_cast<float>(qx - x) * inverse_span;
-      features[9] = static_cast<float>(qy - y) * inverse_span;
-      for (std::size_t half = 0; half < 2; ++half)
-        for (std::size_t c = 0; c < static_cast<std::size_t>(candidates.count); ++c) {
-          const float scaled = std::max(0.0f, distance[half] * candidates.inverse_k2[c]);
-          if (scaled > kMaxDistance) continue;
-          systems[half][c].add(features, std::exp(-scaled) * (outer ? sparse_weight : 1.0f), (*targets[half])[q]);
-        }
+  const std::size_t count = static_cast<std::size_t>(candidates.count);
+  // System half * count + c: the fit of `half` (both halves when shared) at candidate c.
+  const std::size_t weighted_halves = shared ? 1 : 2;
+  const bool p_inside = x >= f && y >= f && x < width - f && y < height - f;
+  gathered.count = 0;
+  for (std::size_t t = 0; t < taps.size(); ++t) {
+    const int qx = x + taps[t].dx, qy = y + taps[t].dy;
+    if (qx < 0 || qy < 0 || qx >= width || qy >= height) continue;
+    const auto q = static_cast<std::size_t>(qy * width + qx);
+    if (frame.surface(q) != surface) continue;
+    std::array<float, 2> distance{0.0f, 0.0f};
+    if (q != p) {
+      const bool from_tile = p_inside && qx >= f && qy >= f && qx < width - f && qy < height - f;
+      const auto measure = [&](std::size_t g) {
+        return from_tile ? tile.distance(g, t, taps.size(), x, y) : patch_distance(frame, guides[g], x, y, qx, qy, f);
+      };
+      distance[0] = measure(0);
+      distance[1] = shared ? distance[0] : measure(1);
+      if (std::min(distance[0], distance[1]) * candidates.smallest_inverse_k2 > kMaxDistance) continue;
     }
+    const std::size_t g = gathered.count++;
+    std::array<Float4, kChunks>& features = gathered.features[g];
+    features = {};
+    features[0][0] = 1.0f;
+    if (surface) {
+      const glm::vec3 dn = frame.normal[q] - frame.normal[p], da = frame.albedo[q] - frame.albedo[p];
+      for (std::size_t c = 0; c < 3; ++c) {
+        features[(1 + c) / 4][(1 + c) % 4] = dn[static_cast<int>(c)];
+        features[(4 + c) / 4][(4 + c) % 4] = da[static_cast<int>(c)];
+      }
+      features[1][3] = std::clamp((frame.depth[q] - frame.depth[p]) / frame.depth[p], -1.0f, 1.0f);
+    }
+    features[2][0] = static_cast<float>(qx - x) * inverse_span;
+    features[2][1] = static_cast<float>(qy - y) * inverse_span;
+    gathered.values[0][g] = Float4{signal.a[q].x, signal.a[q].y, signal.a[q].z, 0.0f};
+    gathered.values[1][g] = Float4{signal.b[q].x, signal.b[q].y, signal.b[q].z, 0.0f};
+    for (std::size_t half = 0; half < weighted_halves; ++half)
+      for (std::size_t c = 0; c < count; ++c) {
+        const float scaled = std::max(0.0f, distance[half] * candidates.inverse_k2[c]);
+        gathered.weights[half * count + c][g] = scaled > kMaxDistance ? 0.0f : std::exp(-scaled) * taps[t].weight;
+      }
+  }
   PixelFits fits;
-  for (std::size_t c = 0; c < static_cast<std::size_t>(candidates.count); ++c) {
-    const auto solve = [&](const NormalEquations& system, const glm::vec3& fallback) {
-      const glm::vec3 fit = solve_constant_term(system);
-      const bool finite = std::isfinite(fit.x) && std::isfinite(fit.y) && std::isfinite(fit.z);
-      return finite ? glm::max(fit, glm::vec3(0.0f)) : fallback;
-    };
-    fits.a[c] = solve(systems[0][c], signal.a[p]);
-    fits.b[c] = solve(systems[1][c], signal.b[p]);
+  const auto clean = [](const glm::vec3& fit, const glm::vec3& fallback) {
+    const bool finite = std::isfinite(fit.x) && std::isfinite(fit.y) && std::isfinite(fit.z);
+    return finite ? glm::max(fit, glm::vec3(0.0f)) : fallback;
+  };
+  for (std::size_t c = 0; c < count; ++c) {
+    std::array<NormalRight, 2> rights;  // of half a and b
+    NormalMatrix matrix_a;
+    if (shared)
+      accumulate_system<2>(gathered, c, 0, matrix_a, rights);
+    else
+      accumulate_system<1>(gathered, c, 0, matrix_a, rights);
+    const Factorised factor_a = factorise(matrix_a);
+    fits.a[c] = clean(constant_term(factor_a, rights[0]), signal.a[p]);
+    if (shared) {
+      fits.b[c] = clean(constant_term(factor_a, rights[1]), signal.b[p]);
+    } else {
+      NormalMatrix matrix_b;
+      accumulate_system<1>(gathered, count + c, 1, matrix_b, rights);
+      fits.b[c] = clean(constant_term(factorise(matrix_b), rights[1]), signal.b[p]);
+    }
   }
   return fits;
 }
@@ -216,10 +382,29 @@ HalfSignal filter_pass(const FeatureFrame& frame, const HalfSignal& signal, cons
   const Candidates candidates = candidates_of(settings);
   const std::size_t pixels = frame.pixels();
   std::vector<PixelFits> fits(pixels);
-  tbb::parallel_for(tbb::blocked_range<int>(0, frame.height, 2), [&](const tbb::blocked_range<int>& rows) {
-    for (int y = rows.begin(); y != rows.end(); ++y)
-      for (int x = 0; x < frame.width; ++x)
-        fits[static_cast<std::size_t>(y * frame.width + x)] = fit_pixel(frame, signal, guides, shared, candidates, x, y, settings);
+  const std::vector<Tap> taps = window_taps(settings);
+  const int tiles_x = (frame.width + kTileWidth - 1) / kTileWidth, tiles_y = (frame.height + kTileHeight - 1) / kTileHeight;
+  struct Scratch {
+    TileDistances tile;
+    GatheredTaps gathered;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch;
+  tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const tbb::blocked_range<int>& range) {
+    Scratch& local = scratch.local();
+    TileDistances& tile = local.tile;
+    local.gathered.reserve(taps.size());
+    for (int index = range.begin(); index != range.end(); ++index) {
+      tile.x0 = (index % tiles_x) * kTileWidth;
+      tile.y0 = (index / tiles_x) * kTileHeight;
+      tile.x1 = std::min(frame.width, tile.x0 + kTileWidth);
+      tile.y1 = std::min(frame.height, tile.y0 + kTileHeight);
+      tile.f = settings.patch_radius;
+      tile.compute(frame, guides, shared ? 1 : 2, taps);
+      for (int y = tile.y0; y < tile.y1; ++y)
+        for (int x = tile.x0; x < tile.x1; ++x)
+          fits[static_cast<std::size_t>(y * frame.width + x)] =
+              fit_pixel(frame, signal, guides, shared, candidates, taps, tile, local.gathered, x, y, settings);
+    }
   });
   std::vector<std::vector<float>> errors;
   for (std::size_t c = 0; c < static_cast<std::size_t>(candidates.count) && candidates.count > 1; ++c) {

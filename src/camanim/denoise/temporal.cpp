@@ -17,24 +17,20 @@ glm::dvec3 world_point(const FeatureFrame& frame, int x, int y) {
 
 }  // namespace
 
-Reprojected reproject(const FeatureFrame& target, const FeatureFrame& source, const std::vector<glm::vec3>& source_values,
-                      const std::vector<float>* source_variance, const TemporalSettings& settings) {
+ReprojectionTaps reprojection_taps(const FeatureFrame& target, const FeatureFrame& source, const TemporalSettings& settings) {
   const std::size_t pixels = target.pixels();
-  Reprojected result;
-  result.value.assign(pixels, glm::vec3(0.0f));
-  result.valid.assign(pixels, 0);
-  if (source_variance) result.variance.assign(pixels, 0.0f);
-  const double cos_view = std::cos(glm::radians(static_cast<double>(settings.max_view_angle_degrees)));
-
+  ReprojectionTaps result;
+  result.taps.assign(pixels, {});
   tbb::parallel_for(tbb::blocked_range<int>(0, target.height, 4), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y != rows.end(); ++y)
       for (int x = 0; x < target.width; ++x) {
         const std::size_t p = static_cast<std::size_t>(y * target.width + x);
         if (!target.surface(p)) continue;
+        PixelTaps& out = result.taps[p];
         const glm::dvec3 point = world_point(target, x, y);
         const glm::dvec3 from_target = glm::normalize(point - target.camera.origin);
         const glm::dvec3 from_source = glm::normalize(point - source.camera.origin);
-        if (glm::dot(from_target, from_source) < cos_view) continue;
+        out.view_cosine = glm::dot(from_target, from_source);
         const std::optional<Projected> projected = project_point(source.camera, point);
         if (!projected) continue;
         // Pixel centres sit at +0.5: tap (i, j) covers the continuous point (i + 0.5, j + 0.5).
@@ -43,8 +39,6 @@ Reprojected reproject(const FeatureFrame& target, const FeatureFrame& source, co
         const auto fu = static_cast<float>(u - x0), fv = static_cast<float>(v - y0);
         const glm::vec3 normal = target.normal[p];
         const float tolerance = settings.max_plane_distance * target.depth[p];
-        glm::vec3 sum(0.0f);
-        float weights = 0.0f, variance_sum = 0.0f;
         for (int tap = 0; tap < 4; ++tap) {
           const int qx = x0 + (tap & 1), qy = y0 + (tap >> 1);
           if (qx < 0 || qy < 0 || qx >= source.width || qy >= source.height) continue;
@@ -56,17 +50,48 @@ Reprojected reproject(const FeatureFrame& target, const FeatureFrame& source, co
           if (factor_difference(target.factor[p], source.factor[q]) > settings.max_albedo_difference) continue;
           const float w = ((tap & 1) != 0 ? fu : 1.0f - fu) * ((tap >> 1) != 0 ? fv : 1.0f - fv);
           if (!(w > 0.0f)) continue;
-          sum += w * source_values[q];
-          weights += w;
-          if (source_variance) variance_sum += w * w * (*source_variance)[q];
+          out.index[out.count] = static_cast<std::uint32_t>(q);
+          out.weight[out.count] = w;
+          ++out.count;
         }
-        if (!(weights > 1e-4f)) continue;
-        result.value[p] = sum / weights;
-        if (source_variance) result.variance[p] = variance_sum / (weights * weights);
-        result.valid[p] = 1;
       }
   });
   return result;
+}
+
+Reprojected resample(const ReprojectionTaps& taps, const std::vector<glm::vec3>& source_values,
+                     const std::vector<float>* source_variance, float max_view_angle_degrees) {
+  const std::size_t pixels = taps.taps.size();
+  Reprojected result;
+  result.value.assign(pixels, glm::vec3(0.0f));
+  result.valid.assign(pixels, 0);
+  if (source_variance) result.variance.assign(pixels, 0.0f);
+  const double cos_view = std::cos(glm::radians(static_cast<double>(max_view_angle_degrees)));
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels, 4096), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t p = range.begin(); p != range.end(); ++p) {
+      const PixelTaps& pixel = taps.taps[p];
+      if (pixel.count == 0 || pixel.view_cosine < cos_view) continue;
+      glm::vec3 sum(0.0f);
+      float weights = 0.0f, variance_sum = 0.0f;
+      for (std::size_t i = 0; i < pixel.count; ++i) {
+        const float w = pixel.weight[i];
+        const std::size_t q = pixel.index[i];
+        sum += w * source_values[q];
+        weights += w;
+        if (source_variance) variance_sum += w * w * (*source_variance)[q];
+      }
+      if (!(weights > 1e-4f)) continue;
+      result.value[p] = sum / weights;
+      if (source_variance) result.variance[p] = variance_sum / (weights * weights);
+      result.valid[p] = 1;
+    }
+  });
+  return result;
+}
+
+Reprojected reproject(const FeatureFrame& target, const FeatureFrame& source, const std::vector<glm::vec3>& source_values,
+                      const std::vector<float>* source_variance, const TemporalSettings& settings) {
+  return resample(reprojection_taps(target, source, settings), source_values, source_variance, settings.max_view_angle_degrees);
 }
 
 namespace {
@@ -100,39 +125,63 @@ FeatureFrame accumulate_temporal(const FeatureFrame& centre, const std::vector<c
   return result;
 }
 
+std::vector<AccumulatedSignal> accumulate_signals(const FeatureFrame& centre, const std::vector<Signal>& centre_signals,
+                                                  const std::vector<float>& max_view_angles_degrees,
+                                                  const std::vector<const FeatureFrame*>& neighbours,
+                                                  const std::vector<std::vector<Signal>>& signals,
+                                                  const TemporalSettings& settings) {
+  const std::size_t pixels = centre.pixels(), count = centre_signals.size();
+  const bool check = settings.consistency_sigma > 0.0f;
+  std::vector<std::vector<float>> local_mean(count), local_variance(count);
+  std::vector<AccumulatedSignal> results(count);
+  std::vector<std::vector<glm::vec3>> sums(count);
+  std::vector<std::vector<float>> variance_sums(count);
+  for (std::size_t s = 0; s < count; ++s) {
+    if (check) neighbourhood_statistics(centre, *centre_signals[s].value, local_mean[s], local_variance[s]);
+    sums[s] = *centre_signals[s].value;
+    variance_sums[s] = *centre_signals[s].variance;
+    results[s].reused.assign(pixels, 0);
+  }
+  // Neighbours are added in the order given, so the sums never depend on threads;
+  // each is reprojected once for all the signals.
+  for (std::size_t i = 0; i < neighbours.size(); ++i) {
+    const ReprojectionTaps taps = reprojection_taps(centre, *neighbours[i], settings);
+    for (std::size_t s = 0; s < count; ++s) {
+      const Reprojected reprojected =
+          resample(taps, *signals[i][s].value, signals[i][s].variance, max_view_angles_degrees[s]);
+      std::vector<std::uint8_t>& reused = results[s].reused;
+      for (std::size_t p = 0; p < pixels; ++p) {
+        if (reprojected.valid[p] == 0) continue;
+        if (check && std::abs(luminance(reprojected.value[p]) - local_mean[s][p]) >
+                         settings.consistency_sigma * std::sqrt(local_variance[s][p] + reprojected.variance[p]))
+          continue;
+        sums[s][p] += reprojected.value[p];
+        variance_sums[s][p] += reprojected.variance[p];
+        ++reused[p];
+      }
+    }
+  }
+  for (std::size_t s = 0; s < count; ++s) {
+    AccumulatedSignal& result = results[s];
+    result.value.resize(pixels);
+    result.variance.resize(pixels);
+    for (std::size_t p = 0; p < pixels; ++p) {
+      const float n = 1.0f + static_cast<float>(result.reused[p]);
+      result.value[p] = sums[s][p] / n;
+      result.variance[p] = variance_sums[s][p] / (n * n);
+    }
+  }
+  return results;
+}
+
 AccumulatedSignal accumulate_signal(const FeatureFrame& centre, Signal centre_signal,
                                     const std::vector<const FeatureFrame*>& neighbours, const std::vector<Signal>& signals,
                                     const TemporalSettings& settings) {
-  const std::size_t pixels = centre.pixels();
-  std::vector<float> local_mean, local_variance;
-  const bool check = settings.consistency_sigma > 0.0f;
-  if (check) neighbourhood_statistics(centre, *centre_signal.value, local_mean, local_variance);
-  std::vector<glm::vec3> sum = *centre_signal.value;
-  std::vector<float> variance_sum = *centre_signal.variance;
-  std::vector<std::uint8_t> count(pixels, 0);
-  // Neighbours are added in the order given, so the sums never depend on threads.
-  for (std::size_t i = 0; i < neighbours.size(); ++i) {
-    const Reprojected reprojected = reproject(centre, *neighbours[i], *signals[i].value, signals[i].variance, settings);
-    for (std::size_t p = 0; p < pixels; ++p) {
-      if (reprojected.valid[p] == 0) continue;
-      if (check && std::abs(luminance(reprojected.value[p]) - local_mean[p]) >
-                       settings.consistency_sigma * std::sqrt(local_variance[p] + reprojected.variance[p]))
-        continue;
-      sum[p] += reprojected.value[p];
-      variance_sum[p] += reprojected.variance[p];
-      ++count[p];
-    }
-  }
-  AccumulatedSignal result;
-  result.value.resize(pixels);
-  result.variance.resize(pixels);
-  for (std::size_t p = 0; p < pixels; ++p) {
-    const float n = 1.0f + static_cast<float>(count[p]);
-    result.value[p] = sum[p] / n;
-    result.variance[p] = variance_sum[p] / (n * n);
-  }
-  result.reused = std::move(count);
-  return result;
+  std::vector<std::vector<Signal>> per_neighbour;
+  for (const Signal& signal : signals) per_neighbour.push_back({signal});
+  return std::move(accumulate_signals(centre, {centre_signal}, {settings.max_view_angle_degrees}, neighbours, per_neighbour,
+                                      settings)
+                       .front());
 }
 
 }  // namespace camanim::denoise

@@ -19,6 +19,7 @@
 // angle. The kept taps are bilinearly re-weighted.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -50,6 +51,24 @@ struct Reprojected {
 Reprojected reproject(const FeatureFrame& target, const FeatureFrame& source, const std::vector<glm::vec3>& source_values,
                       const std::vector<float>* source_variance, const TemporalSettings& settings);
 
+// The geometric half of reproject(), which does not depend on the signal: per
+// target pixel the taps that passed the tests, with their bilinear weights, and
+// the cosine of the view-angle change (tested by resample(), so one set of taps
+// serves signals with different angle limits).
+struct PixelTaps {
+  std::array<std::uint32_t, 4> index{};
+  std::array<float, 4> weight{};
+  std::uint8_t count = 0;
+  double view_cosine = -2.0;
+};
+struct ReprojectionTaps {
+  std::vector<PixelTaps> taps;
+};
+ReprojectionTaps reprojection_taps(const FeatureFrame& target, const FeatureFrame& source, const TemporalSettings& settings);
+// reproject() with the taps already found; settings.max_view_angle_degrees is `max_view_angle_degrees`.
+Reprojected resample(const ReprojectionTaps& taps, const std::vector<glm::vec3>& source_values,
+                     const std::vector<float>* source_variance, float max_view_angle_degrees);
+
 // The centre frame with its irradiance replaced by the equal-weight mean of its
 // own and every neighbour's reprojected irradiance (neighbours rendered with the
 // same samples per pixel), and its variance by that mean's variance. Besides the
@@ -78,5 +97,14 @@ struct AccumulatedSignal {
 AccumulatedSignal accumulate_signal(const FeatureFrame& centre, Signal centre_signal,
                                     const std::vector<const FeatureFrame*>& neighbours, const std::vector<Signal>& signals,
                                     const TemporalSettings& settings);
+// The same for several signals of the same frames at once, each neighbour
+// reprojected once: signal s of the centre is centre_signals[s], of neighbour i
+// signals[i][s], and its view dependence is limited to max_view_angles_degrees[s]
+// (in place of settings.max_view_angle_degrees). Same results as one call each.
+std::vector<AccumulatedSignal> accumulate_signals(const FeatureFrame& centre, const std::vector<Signal>& centre_signals,
+                                                  const std::vector<float>& max_view_angles_degrees,
+                                                  const std::vector<const FeatureFrame*>& neighbours,
+                                                  const std::vector<std::vector<Signal>>& signals,
+                                                  const TemporalSettings& settings);
 
 }  // namespace camanim::denoise
