@@ -10,7 +10,9 @@
 //     relative MSE of each image against the reference over the disoccluded pixels
 //     of frame CENTRE of PATTERN (a sequence with the denoise AOVs): surface
 //     pixels whose point lies inside the image of a frame within RADIUS but is
-//     hidden there (no reprojection tap passes the tests), and over the others
+//     hidden there (no reprojection tap passes the tests), and over the others;
+//     also over the pixels hidden in at least half of the RADIUS * 2 neighbours
+//     (what a pillar moving one way uncovers is hidden on one side)
 //   denoise_quality split FRAME.exr
 //     the specular share of the colour and the largest |diffuse + specular - colour|
 //     of a frame rendered with the diffuse / specular AOVs
@@ -89,7 +91,7 @@ denoise::FeatureFrame features_of(const std::string& file) {
                                      stored.transparent, file);
 }
 
-// 1 where a surface pixel of `centre` is in view but hidden in a neighbour (above).
+// Per pixel of `centre`, the neighbours in whose view its surface point is but hidden (above).
 std::vector<std::uint8_t> disocclusion_mask(const std::string& pattern, int centre, int radius) {
   const denoise::FeatureFrame target = features_of(frame_output_path(pattern, centre).string());
   std::vector<std::uint8_t> mask(target.pixels(), 0);
@@ -107,7 +109,7 @@ std::vector<std::uint8_t> disocclusion_mask(const std::string& pattern, int cent
         const std::optional<Projected> projected = project_point(source.camera, point);
         if (projected && projected->pixel.x >= 1.0 && projected->pixel.y >= 1.0 && projected->pixel.x <= source.width - 1.0 &&
             projected->pixel.y <= source.height - 1.0)
-          mask[p] = 1;
+          ++mask[p];
       }
   }
   return mask;
@@ -115,24 +117,28 @@ std::vector<std::uint8_t> disocclusion_mask(const std::string& pattern, int cent
 
 void print_ghosting(const std::string& pattern, int centre, int radius, const std::string& reference,
                     const std::vector<std::string>& images) {
-  const std::vector<std::uint8_t> mask = disocclusion_mask(pattern, centre, radius);
+  const std::vector<std::uint8_t> hidden_in = disocclusion_mask(pattern, centre, radius);
   const LinearImage ref = read_linear_image(reference);
-  const std::size_t hidden = static_cast<std::size_t>(std::count(mask.begin(), mask.end(), 1));
-  std::printf("disoccluded pixels %zu of %zu\n", hidden, mask.size());
-  for (const std::string& file : images) {
-    const LinearImage image = read_linear_image(file);
-    if (image.width != ref.width || image.height != ref.height || mask.size() != static_cast<std::size_t>(ref.width * ref.height))
-      throw std::runtime_error(file + ": size differs from the reference or the sequence");
-    std::array<double, 2> sum{0.0, 0.0};
-    for (std::size_t p = 0; p < mask.size(); ++p)
-      for (std::size_t c = 0; c < 3; ++c) {
-        const double r = ref.pixels[p * static_cast<std::size_t>(ref.channels) + c];
-        const double a = image.pixels[p * static_cast<std::size_t>(image.channels) + c];
-        sum[mask[p]] += (a - r) * (a - r) / (r * r + 0.01);
-      }
-    const auto mean = [](double total, std::size_t n) { return n > 0 ? total / static_cast<double>(3 * n) : 0.0; };
-    std::printf("relmse %s disoccluded %.6g others %.6g\n", file.c_str(), mean(sum[1], hidden),
-                mean(sum[0], mask.size() - hidden));
+  for (const int least : {1, radius}) {
+    std::vector<std::uint8_t> mask(hidden_in.size());
+    for (std::size_t p = 0; p < mask.size(); ++p) mask[p] = hidden_in[p] >= least ? 1 : 0;
+    const std::size_t hidden = static_cast<std::size_t>(std::count(mask.begin(), mask.end(), 1));
+    std::printf("hidden in at least %d neighbours: %zu of %zu pixels\n", least, hidden, mask.size());
+    for (const std::string& file : images) {
+      const LinearImage image = read_linear_image(file);
+      if (image.width != ref.width || image.height != ref.height || mask.size() != static_cast<std::size_t>(ref.width * ref.height))
+        throw std::runtime_error(file + ": size differs from the reference or the sequence");
+      std::array<double, 2> sum{0.0, 0.0};
+      for (std::size_t p = 0; p < mask.size(); ++p)
+        for (std::size_t c = 0; c < 3; ++c) {
+          const double r = ref.pixels[p * static_cast<std::size_t>(ref.channels) + c];
+          const double a = image.pixels[p * static_cast<std::size_t>(image.channels) + c];
+          sum[mask[p]] += (a - r) * (a - r) / (r * r + 0.01);
+        }
+      const auto mean = [](double total, std::size_t n) { return n > 0 ? total / static_cast<double>(3 * n) : 0.0; };
+      std::printf("relmse %s disoccluded %.6g others %.6g\n", file.c_str(), mean(sum[1], hidden),
+                  mean(sum[0], mask.size() - hidden));
+    }
   }
 }
 
