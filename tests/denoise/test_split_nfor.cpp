@@ -145,3 +145,27 @@ TEST_CASE("denoise: NFOR's per-pixel bandwidth choice lowers the error of one ba
   CHECK(both < 1.1 * two);
   CHECK(both < 0.12 * before);
 }
+
+TEST_CASE("denoise: several signals accumulated at once, each neighbour reprojected once, equal one call each", "[unit][denoise]") {
+  const FeatureFrame centre = synthetic_frame(40, 24, {0, 0, 0}, true, 0.0f, 2);
+  const FeatureFrame other = synthetic_frame(40, 24, {0.05, 0, 0}, true, 0.0f, 3);
+  const HalfSignal centre_signal = noisy_halves(centre, 0.2f, 50), other_signal = noisy_halves(other, 0.2f, 70);
+  TemporalSettings settings;
+  const std::vector<Signal> centre_signals{{&centre_signal.a, &centre_signal.variance}, {&centre_signal.b, &centre_signal.variance}};
+  const std::vector<Signal> other_signals{{&other_signal.a, &other_signal.variance}, {&other_signal.b, &other_signal.variance}};
+  // Half a may turn by any angle, half b by at most 0.5 degrees (the camera moved 5 cm).
+  const std::vector<float> angles{180.0f, 0.5f};
+  const std::vector<AccumulatedSignal> together = accumulate_signals(centre, centre_signals, angles, {&other}, {other_signals}, settings);
+  REQUIRE(together.size() == 2);
+  for (std::size_t s = 0; s < 2; ++s) {
+    settings.max_view_angle_degrees = angles[s];
+    const AccumulatedSignal alone = accumulate_signal(centre, centre_signals[s], {&other}, {other_signals[s]}, settings);
+    CHECK(std::memcmp(alone.value.data(), together[s].value.data(), alone.value.size() * sizeof(glm::vec3)) == 0);
+    CHECK(std::memcmp(alone.variance.data(), together[s].variance.data(), alone.variance.size() * sizeof(float)) == 0);
+    CHECK(alone.reused == together[s].reused);
+  }
+  // The angle limit applies per signal: the tighter one reuses less.
+  const auto reused = [](const AccumulatedSignal& a) { return std::count(a.reused.begin(), a.reused.end(), 1); };
+  CHECK(reused(together[0]) > 100);
+  CHECK(reused(together[1]) < reused(together[0]));
+}
