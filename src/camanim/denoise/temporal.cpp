@@ -18,15 +18,21 @@ glm::dvec3 world_point(const FeatureFrame& frame, int x, int y) {
 }  // namespace
 
 ReprojectionTaps reprojection_taps(const FeatureFrame& target, const FeatureFrame& source, const TemporalSettings& settings) {
-  const std::size_t pixels = target.pixels();
   ReprojectionTaps result;
-  result.taps.assign(pixels, {});
+  reprojection_taps(target, source, settings, result);
+  return result;
+}
+
+void reprojection_taps(const FeatureFrame& target, const FeatureFrame& source, const TemporalSettings& settings,
+                       ReprojectionTaps& result) {
+  result.taps.resize(target.pixels());
   tbb::parallel_for(tbb::blocked_range<int>(0, target.height, 4), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y != rows.end(); ++y)
       for (int x = 0; x < target.width; ++x) {
         const std::size_t p = static_cast<std::size_t>(y * target.width + x);
-        if (!target.surface(p)) continue;
         PixelTaps& out = result.taps[p];
+        out = {};
+        if (!target.surface(p)) continue;
         const glm::dvec3 point = world_point(target, x, y);
         const glm::dvec3 from_target = glm::normalize(point - target.camera.origin);
         const glm::dvec3 from_source = glm::normalize(point - source.camera.origin);
@@ -56,8 +62,35 @@ ReprojectionTaps reprojection_taps(const FeatureFrame& target, const FeatureFram
         }
       }
   });
-  return result;
 }
+
+namespace {
+
+// The resampled value of pixel p and its variance (when source_variance is given);
+// false where nothing passed the tests or the view turned by more than cos_view allows.
+bool resample_pixel(const PixelTaps& pixel, const std::vector<glm::vec3>& source_values,
+                    const std::vector<float>* source_variance, double cos_view, glm::vec3& value, float& variance) {
+  if (pixel.count == 0 || pixel.view_cosine < cos_view) return false;
+  glm::vec3 sum(0.0f);
+  float weights = 0.0f, variance_sum = 0.0f;
+  for (std::size_t i = 0; i < pixel.count; ++i) {
+    const float w = pixel.weight[i];
+    const std::size_t q = pixel.index[i];
+    sum += w * source_values[q];
+    weights += w;
+    if (source_variance) variance_sum += w * w * (*source_variance)[q];
+  }
+  if (!(weights > 1e-4f)) return false;
+  value = sum / weights;
+  if (source_variance) variance = variance_sum / (weights * weights);
+  return true;
+}
+
+double view_cosine_limit(float max_view_angle_degrees) {
+  return std::cos(glm::radians(static_cast<double>(max_view_angle_degrees)));
+}
+
+}  // namespace
 
 Reprojected resample(const ReprojectionTaps& taps, const std::vector<glm::vec3>& source_values,
                      const std::vector<float>* source_variance, float max_view_angle_degrees) {
@@ -66,23 +99,12 @@ Reprojected resample(const ReprojectionTaps& taps, const std::vector<glm::vec3>&
   result.value.assign(pixels, glm::vec3(0.0f));
   result.valid.assign(pixels, 0);
   if (source_variance) result.variance.assign(pixels, 0.0f);
-  const double cos_view = std::cos(glm::radians(static_cast<double>(max_view_angle_degrees)));
+  const double cos_view = view_cosine_limit(max_view_angle_degrees);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels, 4096), [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t p = range.begin(); p != range.end(); ++p) {
-      const PixelTaps& pixel = taps.taps[p];
-      if (pixel.count == 0 || pixel.view_cosine < cos_view) continue;
-      glm::vec3 sum(0.0f);
-      float weights = 0.0f, variance_sum = 0.0f;
-      for (std::size_t i = 0; i < pixel.count; ++i) {
-        const float w = pixel.weight[i];
-        const std::size_t q = pixel.index[i];
-        sum += w * source_values[q];
-        weights += w;
-        if (source_variance) variance_sum += w * w * (*source_variance)[q];
-      }
-      if (!(weights > 1e-4f)) continue;
-      result.value[p] = sum / weights;
-      if (source_variance) result.variance[p] = variance_sum / (weights * weights);
+      float variance = 0.0f;
+      if (!resample_pixel(taps.taps[p], source_values, source_variance, cos_view, result.value[p], variance)) continue;
+      if (source_variance) result.variance[p] = variance;
       result.valid[p] = 1;
     }
   });
@@ -144,21 +166,28 @@ std::vector<AccumulatedSignal> accumulate_signals(const FeatureFrame& centre, co
   }
   // Neighbours are added in the order given, so the sums never depend on threads;
   // each is reprojected once for all the signals.
+  // (Resampled straight into the sums: no per-signal image is allocated.)
+  ReprojectionTaps taps;
   for (std::size_t i = 0; i < neighbours.size(); ++i) {
-    const ReprojectionTaps taps = reprojection_taps(centre, *neighbours[i], settings);
+    reprojection_taps(centre, *neighbours[i], settings, taps);
     for (std::size_t s = 0; s < count; ++s) {
-      const Reprojected reprojected =
-          resample(taps, *signals[i][s].value, signals[i][s].variance, max_view_angles_degrees[s]);
+      const std::vector<glm::vec3>& values = *signals[i][s].value;
+      const std::vector<float>* variances = signals[i][s].variance;
+      const double cos_view = view_cosine_limit(max_view_angles_degrees[s]);
       std::vector<std::uint8_t>& reused = results[s].reused;
-      for (std::size_t p = 0; p < pixels; ++p) {
-        if (reprojected.valid[p] == 0) continue;
-        if (check && std::abs(luminance(reprojected.value[p]) - local_mean[s][p]) >
-                         settings.consistency_sigma * std::sqrt(local_variance[s][p] + reprojected.variance[p]))
-          continue;
-        sums[s][p] += reprojected.value[p];
-        variance_sums[s][p] += reprojected.variance[p];
-        ++reused[p];
-      }
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels, 4096), [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t p = range.begin(); p != range.end(); ++p) {
+          glm::vec3 value(0.0f);
+          float variance = 0.0f;
+          if (!resample_pixel(taps.taps[p], values, variances, cos_view, value, variance)) continue;
+          if (check && std::abs(luminance(value) - local_mean[s][p]) >
+                           settings.consistency_sigma * std::sqrt(local_variance[s][p] + variance))
+            continue;
+          sums[s][p] += value;
+          variance_sums[s][p] += variance;
+          ++reused[p];
+        }
+      });
     }
   }
   for (std::size_t s = 0; s < count; ++s) {

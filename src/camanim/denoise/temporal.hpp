@@ -65,6 +65,9 @@ struct ReprojectionTaps {
   std::vector<PixelTaps> taps;
 };
 ReprojectionTaps reprojection_taps(const FeatureFrame& target, const FeatureFrame& source, const TemporalSettings& settings);
+// The same into `taps`, reusing its memory.
+void reprojection_taps(const FeatureFrame& target, const FeatureFrame& source, const TemporalSettings& settings,
+                       ReprojectionTaps& taps);
 // reproject() with the taps already found; settings.max_view_angle_degrees is `max_view_angle_degrees`.
 Reprojected resample(const ReprojectionTaps& taps, const std::vector<glm::vec3>& source_values,
                      const std::vector<float>* source_variance, float max_view_angle_degrees);
