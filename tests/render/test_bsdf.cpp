@@ -232,3 +232,109 @@ TEST_CASE("sampling: 64 Owen-Sobol points form a (0,2)-net, so the byte-table So
     }
   }
 }
+
+// KHR_materials_clearcoat: f = base (1 - c F(n.v)) + c F(n.v) D V with the coat's own GGX lobe.
+TEST_CASE("bsdf: clearcoat 0 gives exactly the uncoated BSDF", "[unit][bsdf]") {
+  Pcg32 rng(5, 17);
+  for (int trial = 0; trial < 300; ++trial) {
+    const GltfBsdf plain{glm::vec3(rng.next_float(), rng.next_float(), rng.next_float()), rng.next_float(),
+                         rng.next_float()};
+    GltfBsdf uncoated = plain;
+    uncoated.clearcoat_roughness = rng.next_float();  // without a coat its roughness must not matter
+    const glm::vec3 wo = sample_cosine_hemisphere(rng.next_2d());
+    const glm::vec3 wi = sample_cosine_hemisphere(rng.next_2d());
+    REQUIRE(uncoated.eval_cos(wo, wi) == plain.eval_cos(wo, wi));
+    REQUIRE(uncoated.pdf(wo, wi) == plain.pdf(wo, wi));
+    const float u = rng.next_float();
+    const glm::vec2 u2 = rng.next_2d();
+    const ShadingBsdf a(uncoated, wo), b(plain, wo);
+    const GltfBsdf::Sample sa = a.sample(u, u2), sb = b.sample(u, u2);
+    REQUIRE(sa.wi == sb.wi);
+    REQUIRE(sa.weight == sb.weight);
+    REQUIRE(sa.pdf == sb.pdf);
+    REQUIRE(a.evaluate(wi).f_cos == b.evaluate(wi).f_cos);
+    REQUIRE(a.evaluate(wi).diffuse_f_cos == b.evaluate(wi).diffuse_f_cos);
+  }
+}
+
+TEST_CASE("bsdf: a clear coat creates no energy and its sampling matches its pdf", "[unit][bsdf]") {
+  for (float coat_roughness : {0.03f, 0.3f, 1.0f})
+    for (float theta : {0.0f, 0.8f, 1.4f}) {
+      // A white base reflects everything; the coat may only redistribute (and lose) it.
+      GltfBsdf white{glm::vec3(1.0f), 0.0f, 0.5f, 1.0f, coat_roughness};
+      const glm::vec3 wo = direction_from_angle(theta);
+      const float albedo = albedo_sampled(white, wo).x;
+      INFO("coat roughness " << coat_roughness << " theta " << theta << " albedo " << albedo);
+      REQUIRE(albedo <= 1.01f);
+      REQUIRE(albedo > 0.6f);  // the base loses c F(n.v), a rough coat returns only part of it
+      // Black base: only the coat's c F(n.v) D V (and the base's own 4% layer under it).
+      const GltfBsdf black{glm::vec3(0.0f), 0.0f, 0.5f, 1.0f, coat_roughness};
+      const float coat_only = albedo_sampled(black, wo).x;
+      const float m = 1.0f - wo.z, fresnel = 0.04f + 0.96f * m * m * m * m * m;
+      REQUIRE(coat_only > 0.3f * fresnel);
+      REQUIRE(coat_only < fresnel + (1.0f - fresnel) * 0.25f);
+    }
+  // Lobes wide enough for uniform integration: the sampled mean of f cos / pdf is the
+  // albedo, and pdf integrates to the share of samples above the horizon.
+  Pcg32 rng(23, 1);
+  for (float coat_roughness : {0.35f, 0.7f})
+    for (float clearcoat : {0.5f, 1.0f}) {
+      const GltfBsdf bsdf{glm::vec3(0.8f, 0.3f, 0.1f), 0.0f, 0.8f, clearcoat, coat_roughness};
+      const glm::vec3 wo = direction_from_angle(0.9f);
+      glm::vec3 sampled(0.0f);
+      const int n = 400000;
+      int valid = 0;
+      for (int i = 0; i < n; ++i) {
+        const float u = rng.next_float();
+        const GltfBsdf::Sample s = bsdf.sample(wo, u, rng.next_2d());
+        if (s.pdf > 0.0f) {
+          sampled += s.weight;
+          ++valid;
+          REQUIRE(s.pdf == Approx(bsdf.pdf(wo, s.wi)).epsilon(1e-5));
+        }
+      }
+      sampled /= static_cast<float>(n);
+      const glm::vec3 reference = albedo_uniform(bsdf, wo);
+      INFO("coat roughness " << coat_roughness << " clearcoat " << clearcoat);
+      REQUIRE(sampled.x == Approx(reference.x).epsilon(0.01));
+      REQUIRE(sampled.z == Approx(reference.z).epsilon(0.02));
+      double total = 0.0;
+      const int m = 400;
+      for (int i = 0; i < m; ++i)
+        for (int j = 0; j < m; ++j) {
+          const float z = (static_cast<float>(i) + 0.5f) / static_cast<float>(m);
+          const float phi = 2.0f * kPi * (static_cast<float>(j) + 0.5f) / static_cast<float>(m);
+          const float r = std::sqrt(1.0f - z * z);
+          total += bsdf.pdf(wo, {r * std::cos(phi), r * std::sin(phi), z});
+        }
+      REQUIRE(total * 2.0 * kPi / (m * m) == Approx(static_cast<double>(valid) / n).epsilon(0.01));
+    }
+}
+
+TEST_CASE("bsdf: a smooth coat puts a sharp highlight over a rough base, ShadingBsdf agrees", "[unit][bsdf]") {
+  const GltfBsdf base{glm::vec3(0.5f, 0.02f, 0.01f), 0.0f, 0.44f};
+  GltfBsdf coated = base;
+  coated.clearcoat = 1.0f;
+  coated.clearcoat_roughness = 0.03f;
+  const glm::vec3 wo = direction_from_angle(0.5f);
+  const glm::vec3 mirror(-wo.x, -wo.y, wo.z);
+  const glm::vec3 off_mirror = direction_from_angle(-0.7f);
+  // At the mirror direction the coat's narrow lobe dominates; away from it the base shows, a little darker.
+  REQUIRE(coated.eval_cos(wo, mirror).y > 20.0f * base.eval_cos(wo, mirror).y);
+  REQUIRE(coated.eval_cos(wo, off_mirror).x < base.eval_cos(wo, off_mirror).x);
+  REQUIRE(coated.eval_cos(wo, off_mirror).x > 0.9f * base.eval_cos(wo, off_mirror).x);
+  Pcg32 rng(31, 7);
+  for (int trial = 0; trial < 500; ++trial) {
+    const GltfBsdf bsdf{glm::vec3(rng.next_float(), rng.next_float(), rng.next_float()), rng.next_float(),
+                        rng.next_float(), rng.next_float(), rng.next_float()};
+    const glm::vec3 o = sample_cosine_hemisphere(rng.next_2d());
+    const glm::vec3 i = sample_cosine_hemisphere(rng.next_2d());
+    const ShadingBsdf at_point(bsdf, o);
+    const ShadingBsdf::Evaluation evaluation = at_point.evaluate(i);
+    REQUIRE(evaluation.f_cos.x == Approx(bsdf.eval_cos(o, i).x).epsilon(1e-5).margin(1e-7));
+    REQUIRE(evaluation.pdf == Approx(bsdf.pdf(o, i)).epsilon(1e-5).margin(1e-7));
+    const float u = rng.next_float();
+    const glm::vec2 u2 = rng.next_2d();
+    REQUIRE(at_point.sample(u, u2).wi == bsdf.sample(o, u, u2).wi);
+  }
+}

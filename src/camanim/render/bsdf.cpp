@@ -86,6 +86,11 @@ const DielectricAlbedo& dielectric_albedo() {
   return table;
 }
 
+// The coat lobe's D V (its Fresnel is the constant c F(n.v) of the layering).
+float coat_shape(float cos_h, float cos_o, float cos_i, float alpha) {
+  return ggx_distribution(cos_h, alpha) * smith_visibility(cos_o, cos_i, alpha);
+}
+
 }  // namespace
 
 void prepare_bsdf_tables() { (void)dielectric_albedo(); }
@@ -124,6 +129,24 @@ glm::vec3 sample_ggx_visible_normal(const glm::vec3& wo, float alpha, glm::vec2 
 
 float GltfBsdf::alpha() const { return std::max(roughness * roughness, 1e-3f); }
 
+float GltfBsdf::coat_alpha() const { return std::max(clearcoat_roughness * clearcoat_roughness, 1e-3f); }
+
+float GltfBsdf::coat_weight(const glm::vec3& wo) const {
+  if (clearcoat <= 0.0f) return 0.0f;
+  return clearcoat * schlick(glm::vec3(0.04f), wo.z).x;
+}
+
+float GltfBsdf::coat_probability(const glm::vec3& wo) const {
+  if (clearcoat <= 0.0f || wo.z <= 0.0f) return 0.0f;
+  // The coat's share against an estimate of the base's albedo under it.
+  const float coat = coat_weight(wo);
+  const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base_color, metallic);
+  const float specular = luminance(schlick(f0, wo.z));
+  const float base = (1.0f - coat) * (specular + luminance(base_color * (1.0f - metallic)) * (1.0f - specular));
+  if (base <= 0.0f) return 1.0f;
+  return std::clamp(coat / (coat + base), 0.05f, 0.95f);
+}
+
 glm::vec3 GltfBsdf::eval_cos(const glm::vec3& wo, const glm::vec3& wi) const {
   if (wo.z <= 0.0f || wi.z <= 0.0f) return glm::vec3(0.0f);
   const glm::vec3 h = glm::normalize(wo + wi);
@@ -141,7 +164,12 @@ glm::vec3 GltfBsdf::eval_cos(const glm::vec3& wo, const glm::vec3& wi) const {
   const float diffuse_weight = (1.0f - table.albedo(roughness, wo.z)) * (1.0f - table.albedo(roughness, wi.z)) /
                                (1.0f - table.mean(roughness));
   const glm::vec3 dielectric = base_color * (kInvPi * diffuse_weight) + schlick(glm::vec3(0.04f), wo_h) * specular_shape;
-  return glm::mix(dielectric, metal, metallic) * wi.z;
+  glm::vec3 f_cos = glm::mix(dielectric, metal, metallic) * wi.z;
+  if (clearcoat > 0.0f) {
+    const float coat = coat_weight(wo);
+    f_cos = f_cos * (1.0f - coat) + glm::vec3(coat * coat_shape(h.z, wo.z, wi.z, coat_alpha()) * wi.z);
+  }
+  return f_cos;
 }
 
 float GltfBsdf::specular_probability(const glm::vec3& wo) const {
@@ -160,17 +188,28 @@ float GltfBsdf::pdf(const glm::vec3& wo, const glm::vec3& wi) const {
   const float wo_h = glm::dot(wo, h);
   // Visible-normal density D_v(h) = G1(wo) max(0, wo.h) D(h) / wo.z, times the reflection Jacobian 1 / (4 wo.h).
   const float specular = wo_h > 0.0f ? ggx_g1(wo, a) * ggx_distribution(h.z, a) / (4.0f * wo.z) : 0.0f;
-  return p_specular * specular + (1.0f - p_specular) * wi.z * kInvPi;
+  const float base = p_specular * specular + (1.0f - p_specular) * wi.z * kInvPi;
+  if (clearcoat <= 0.0f) return base;
+  const float ca = coat_alpha();
+  const float coat = wo_h > 0.0f ? ggx_g1(wo, ca) * ggx_distribution(h.z, ca) / (4.0f * wo.z) : 0.0f;
+  const float p_coat = coat_probability(wo);
+  return p_coat * coat + (1.0f - p_coat) * base;
 }
 
 GltfBsdf::Sample GltfBsdf::sample(const glm::vec3& wo, float u_lobe, glm::vec2 u2) const {
   Sample result;
   if (wo.z <= 0.0f) return result;
-  if (u_lobe < specular_probability(wo)) {
-    const glm::vec3 h = sample_ggx_visible_normal(wo, alpha(), u2);
-    result.wi = glm::reflect(-wo, h);
+  const float p_coat = coat_probability(wo);
+  if (u_lobe < p_coat) {
+    result.wi = glm::reflect(-wo, sample_ggx_visible_normal(wo, coat_alpha(), u2));
   } else {
-    result.wi = sample_cosine_hemisphere(u2);
+    if (p_coat > 0.0f) u_lobe = (u_lobe - p_coat) / (1.0f - p_coat);
+    if (u_lobe < specular_probability(wo)) {
+      const glm::vec3 h = sample_ggx_visible_normal(wo, alpha(), u2);
+      result.wi = glm::reflect(-wo, h);
+    } else {
+      result.wi = sample_cosine_hemisphere(u2);
+    }
   }
   if (result.wi.z <= 0.0f) return result;
   result.pdf = pdf(wo, result.wi);
@@ -185,7 +224,11 @@ ShadingBsdf::ShadingBsdf(const GltfBsdf& bsdf, const glm::vec3& wo)
       p_specular_(wo.z > 0.0f ? bsdf.specular_probability(wo) : 0.0f),
       diffuse_out_((1.0f - dielectric_albedo().albedo(bsdf.roughness, wo.z)) /
                    (1.0f - dielectric_albedo().mean(bsdf.roughness))),
-      g1_out_(ggx_g1(wo, alpha_)) {}
+      g1_out_(ggx_g1(wo, alpha_)),
+      coat_weight_(wo.z > 0.0f ? bsdf.coat_weight(wo) : 0.0f),
+      coat_alpha_(bsdf.coat_alpha()),
+      p_coat_(bsdf.coat_probability(wo)),
+      coat_g1_out_(coat_weight_ > 0.0f ? ggx_g1(wo, coat_alpha_) : 0.0f) {}
 
 ShadingBsdf::Evaluation ShadingBsdf::evaluate(const glm::vec3& wi) const {
   Evaluation result;
@@ -202,16 +245,31 @@ ShadingBsdf::Evaluation ShadingBsdf::evaluate(const glm::vec3& wi) const {
   result.diffuse_f_cos = bsdf_.base_color * (kInvPi * diffuse_weight * (1.0f - bsdf_.metallic) * wi.z);
   const float specular_pdf = wo_h > 0.0f ? g1_out_ * distribution / (4.0f * wo_.z) : 0.0f;
   result.pdf = p_specular_ * specular_pdf + (1.0f - p_specular_) * wi.z * kInvPi;
+  if (coat_weight_ > 0.0f) {
+    // The coat reflects c F(n.v) through its own GGX lobe; the base keeps the rest.
+    const float coat_distribution = ggx_distribution(h.z, coat_alpha_);
+    const float coat = coat_weight_ * coat_distribution * smith_visibility(wo_.z, wi.z, coat_alpha_) * wi.z;
+    const float kept = 1.0f - coat_weight_;
+    result.f_cos = result.f_cos * kept + glm::vec3(coat);
+    result.diffuse_f_cos *= kept;
+    const float coat_pdf = wo_h > 0.0f ? coat_g1_out_ * coat_distribution / (4.0f * wo_.z) : 0.0f;
+    result.pdf = p_coat_ * coat_pdf + (1.0f - p_coat_) * result.pdf;
+  }
   return result;
 }
 
 GltfBsdf::Sample ShadingBsdf::sample(float u_lobe, glm::vec2 u2) const {
   GltfBsdf::Sample result;
   if (wo_.z <= 0.0f) return result;
-  if (u_lobe < p_specular_) {
-    result.wi = glm::reflect(-wo_, sample_ggx_visible_normal(wo_, alpha_, u2));
+  if (u_lobe < p_coat_) {
+    result.wi = glm::reflect(-wo_, sample_ggx_visible_normal(wo_, coat_alpha_, u2));
   } else {
-    result.wi = sample_cosine_hemisphere(u2);
+    if (p_coat_ > 0.0f) u_lobe = (u_lobe - p_coat_) / (1.0f - p_coat_);
+    if (u_lobe < p_specular_) {
+      result.wi = glm::reflect(-wo_, sample_ggx_visible_normal(wo_, alpha_, u2));
+    } else {
+      result.wi = sample_cosine_hemisphere(u2);
+    }
   }
   if (result.wi.z <= 0.0f) return result;
   const Evaluation evaluation = evaluate(result.wi);

@@ -4,6 +4,10 @@
 // metallic. One deliberate change: the dielectric's diffuse is weighted by the
 // energy its specular layer leaves (albedo scaling), not by 1 - F(v.h), so the
 // BRDF never reflects more than it receives (see eval_cos).
+// KHR_materials_clearcoat layers a dielectric GGX coat (IOR 1.5, F0 = 0.04, its
+// own roughness) over that BRDF as the extension's reference does:
+// f = base (1 - c F(n.v)) + c F(n.v) D V, c = clearcoat, F Schlick's at n.v. The
+// coat shares the base's shading normal (clearcoatNormalTexture is not supported).
 // Directions are in the local shading frame (+Z = shading normal) and point away
 // from the surface.
 #pragma once
@@ -16,8 +20,11 @@ struct GltfBsdf {
   glm::vec3 base_color{1.0f};
   float metallic = 0.0f;
   float roughness = 1.0f;
+  float clearcoat = 0.0f;            // KHR_materials_clearcoat: 0 = no coat
+  float clearcoat_roughness = 0.0f;
 
   float alpha() const;  // GGX alpha = roughness^2, clamped away from 0
+  float coat_alpha() const;
   // f(wo, wi) * cos(theta_i), i.e. the integrand's BSDF part.
   glm::vec3 eval_cos(const glm::vec3& wo, const glm::vec3& wi) const;
   // Solid-angle density with which sample() picks wi.
@@ -28,10 +35,14 @@ struct GltfBsdf {
     glm::vec3 weight{0.0f};  // eval_cos / pdf
     float pdf = 0.0f;
   };
-  // u_lobe picks diffuse or specular; u2 samples within the lobe (GGX visible normals).
+  // u_lobe picks coat, diffuse or specular; u2 samples within the lobe (GGX visible normals).
   Sample sample(const glm::vec3& wo, float u_lobe, glm::vec2 u2) const;
 
   float specular_probability(const glm::vec3& wo) const;
+  // c F(n.v): the share of light the coat reflects, and what the base below loses.
+  float coat_weight(const glm::vec3& wo) const;
+  // Probability of sampling the coat lobe (0 without a coat).
+  float coat_probability(const glm::vec3& wo) const;
 };
 
 // The BSDF at one shading point seen from one direction wo: everything that depends
@@ -44,7 +55,8 @@ class ShadingBsdf {
   struct Evaluation {
     glm::vec3 f_cos{0.0f};
     // The Lambertian part of f_cos, (1 - metallic) times the dielectric's diffuse
-    // term; f_cos - diffuse_f_cos is the GGX lobes' part (the specular AOV's split).
+    // term (under the coat's loss); f_cos - diffuse_f_cos is the GGX lobes' part,
+    // coat included (the specular AOV's split).
     glm::vec3 diffuse_f_cos{0.0f};
     float pdf = 0.0f;
   };
@@ -58,6 +70,10 @@ class ShadingBsdf {
   float p_specular_;
   float diffuse_out_;  // (1 - E(wo)) / (1 - E_avg)
   float g1_out_;
+  float coat_weight_;  // c F(n.v), 0 without a coat
+  float coat_alpha_;
+  float p_coat_;
+  float coat_g1_out_;
 };
 
 // Builds the BSDF's lookup tables now (they are built on first use otherwise);

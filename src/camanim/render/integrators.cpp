@@ -18,7 +18,7 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 
 GltfBsdf bsdf_of(const SurfacePoint& surface) {
-  return {surface.base_color, surface.metallic, surface.roughness};
+  return {surface.base_color, surface.metallic, surface.roughness, surface.clearcoat, surface.clearcoat_roughness};
 }
 
 // Shadow-ray test towards a light sample; true when nothing blocks it.

@@ -79,6 +79,7 @@ struct Group {
   int members = 0;
   glm::vec3 base_color{0.0f}, shading_normal{0.0f}, direction{0.0f};
   float metallic = 0.0f, roughness = 0.0f, occlusion = 0.0f;
+  float clearcoat = 0.0f, clearcoat_roughness = 0.0f;
   bool principal = false;
 };
 
@@ -277,6 +278,8 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
       group.direction += sample.direction;
       group.metallic += surface.metallic;
       group.roughness += surface.roughness;
+      group.clearcoat += surface.clearcoat;
+      group.clearcoat_roughness += surface.clearcoat_roughness;
       group.occlusion += surface.occlusion;
       group_of[index] = static_cast<int>(joined);
     }
@@ -317,7 +320,8 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
     const Frame frame = Frame::from_normal(shading_normal);
     const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
     const glm::vec3 wo = frame.to_local(-direction);
-    const ShadingBsdf bsdf(GltfBsdf{base_color, metallic, roughness}, wo);
+    const float clearcoat = group.clearcoat * inverse, clearcoat_roughness = group.clearcoat_roughness * inverse;
+    const ShadingBsdf bsdf(GltfBsdf{base_color, metallic, roughness, clearcoat, clearcoat_roughness}, wo);
     // The sky's cosine-weighted mean and, on glossy surfaces, the mirrored sky
     // (no occlusion of the reflection: a preview approximation).
     const glm::vec3 diffuse = base_color * (1.0f - metallic);
@@ -327,7 +331,14 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
     const glm::vec3 reflectance = f0 + (glm::vec3(1.0f) - f0) * fresnel_tail * (1.0f - roughness);
     const glm::vec3 mirror = glm::reflect(direction, shading_normal);
     const glm::vec3 blurred = glm::mix(environment.radiance(mirror), environment.ambient_up(), roughness);
-    glm::vec3 ambient = (diffuse * environment.ambient_up() + reflectance * blurred) * (group.occlusion * inverse);
+    glm::vec3 ambient = diffuse * environment.ambient_up() + reflectance * blurred;
+    if (clearcoat > 0.0f) {
+      // The coat mirrors the sky with its own roughness and takes c F(n.v) from the base.
+      const float coat = clearcoat * (0.04f + 0.96f * fresnel_tail);
+      const glm::vec3 coat_blurred = glm::mix(environment.radiance(mirror), environment.ambient_up(), clearcoat_roughness);
+      ambient = ambient * (1.0f - coat) + coat * coat_blurred;
+    }
+    ambient *= group.occlusion * inverse;
     if (!finite(ambient)) {
       ++counts.nonfinite;
       ambient = glm::vec3(0.0f);
@@ -349,7 +360,8 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
     // dielectrics only: on glossy or metal surfaces it is mostly highlights,
     // which a filter would smear, so there it is traced per pixel and kept as is.
     const bool checker = ((x + y) & 1) == 0;
-    const bool filter_light = group.principal && roughness >= kFilteredRoughness && metallic < 0.5f;
+    const bool filter_light = group.principal && roughness >= kFilteredRoughness && metallic < 0.5f &&
+                              (clearcoat <= 0.0f || clearcoat_roughness >= kFilteredRoughness);
     const bool trace_occlusion = !group.principal || checker;
     const bool trace_light = !filter_light || checker;
     if (group.principal) {
@@ -415,7 +427,8 @@ void shade_block(const PixelKernel& kernel, int x0, int y0, PreviewImage& image,
             if (group_of[index] != group_index) continue;
             const SurfacePoint& own_surface = samples[index].surface;
             const Frame own_frame = Frame::from_normal(own_surface.shading_normal);
-            member_bsdfs.emplace_back(own_frame, ShadingBsdf(GltfBsdf{own_surface.base_color, own_surface.metallic, own_surface.roughness},
+            member_bsdfs.emplace_back(own_frame, ShadingBsdf(GltfBsdf{own_surface.base_color, own_surface.metallic, own_surface.roughness,
+                                                                                 own_surface.clearcoat, own_surface.clearcoat_roughness},
                                                              own_frame.to_local(-samples[index].direction)));
           }
         value = glm::vec3(0.0f);

@@ -62,7 +62,8 @@ class PointLookups {
 
 bool has_texture(const Material& material) {
   return material.base_color_texture.present() || material.metallic_roughness_texture.present() ||
-         material.normal_texture.present() || material.emissive_texture.present() || material.occlusion_texture.present();
+         material.normal_texture.present() || material.emissive_texture.present() || material.occlusion_texture.present() ||
+         material.clearcoat_texture.present() || material.clearcoat_roughness_texture.present();
 }
 
 }  // namespace
@@ -208,6 +209,15 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
   }
   surface.metallic = std::clamp(surface.metallic, 0.0f, 1.0f);
   surface.roughness = std::clamp(surface.roughness, 0.0f, 1.0f);
+  if (material.clearcoat_factor > 0.0f) {
+    surface.clearcoat = material.clearcoat_factor;
+    if (material.clearcoat_texture.present()) surface.clearcoat *= lookups.sample(material.clearcoat_texture, false).x;
+    surface.clearcoat_roughness = material.clearcoat_roughness_factor;
+    if (material.clearcoat_roughness_texture.present())
+      surface.clearcoat_roughness *= lookups.sample(material.clearcoat_roughness_texture, false).y;
+    surface.clearcoat = std::clamp(surface.clearcoat, 0.0f, 1.0f);
+    surface.clearcoat_roughness = std::clamp(surface.clearcoat_roughness, 0.0f, 1.0f);
+  }
   if (surface.front_face || material.double_sided) {
     glm::vec3 emission = material.emissive_factor * material.emissive_strength;
     if (material.emissive_texture.present() && emission != glm::vec3(0.0f))

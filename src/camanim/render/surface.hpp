@@ -32,6 +32,8 @@ struct SurfacePoint {
   float alpha = 1.0f;
   float metallic = 1.0f;
   float roughness = 1.0f;
+  float clearcoat = 0.0f;  // KHR_materials_clearcoat
+  float clearcoat_roughness = 0.0f;
   glm::vec3 emission{0.0f};  // radiance leaving the surface towards the ray
   float occlusion = 1.0f;    // baked ambient occlusion (occlusionTexture)
 };

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 
 #include "camanim/base/errors.hpp"
+#include "camanim/base/text.hpp"
 #include "camanim/image/image_decode.hpp"
 
 namespace camanim::gltf {
@@ -135,10 +137,65 @@ TextureRef TextureResolver::texture_ref(const tinygltf::TextureInfo& info, int t
   return ref;
 }
 
+// A textureInfo inside an extension's JSON, which tinygltf leaves unparsed.
+tinygltf::TextureInfo texture_info(const LoadContext& context, const tinygltf::Value* value, const std::string& item) {
+  tinygltf::TextureInfo info;
+  if (value == nullptr) return info;
+  if (!value->IsObject()) context.fail(item, "is not a textureInfo object");
+  const std::optional<int> index = integer(member(*value, "index"));
+  if (!index) context.fail(item + ".index", "is missing or not an integer");
+  info.index = *index;
+  if (member(*value, "texCoord") != nullptr) {
+    const std::optional<int> set = integer(member(*value, "texCoord"));
+    if (!set) context.fail(item + ".texCoord", "is not an integer");
+    info.texCoord = *set;
+  }
+  if (const tinygltf::Value* extensions = member(*value, "extensions"); extensions != nullptr && extensions->IsObject()) {
+    for (const std::string& key : extensions->Keys()) info.extensions[key] = extensions->Get(key);
+  }
+  return info;
+}
+
+// A factor of KHR_materials_clearcoat: absent = 0 (both default to 0), outside [0, 1] clamped with a warning.
+float unit_factor(LoadContext& context, const tinygltf::Value& object, const char* key, const std::string& item) {
+  const tinygltf::Value* value = member(object, key);
+  if (value == nullptr) return 0.0f;
+  const std::optional<double> factor = number(value);
+  if (!factor) context.fail(item + "." + key, "is not a finite number");
+  if (*factor < 0.0 || *factor > 1.0) {
+    context.warn(item + "." + key, format_double(*factor) + " is outside [0, 1]; clamped");
+  }
+  return std::clamp(float(*factor), 0.0f, 1.0f);
+}
+
+// KHR_materials_clearcoat: the coat's strength (R) and roughness (G) with their textures.
+void convert_clearcoat(LoadContext& context, TextureResolver& textures, const tinygltf::Material& source,
+                       const std::string& material_item, Material& out, bool& normal_warned) {
+  const tinygltf::Value* coat = extension(source.extensions, "KHR_materials_clearcoat");
+  if (coat == nullptr) return;
+  const std::string item = material_item + ".extensions.KHR_materials_clearcoat";
+  if (!coat->IsObject()) context.fail(item, "is not an object");
+  out.clearcoat_factor = unit_factor(context, *coat, "clearcoatFactor", item);
+  out.clearcoat_roughness_factor = unit_factor(context, *coat, "clearcoatRoughnessFactor", item);
+  const auto coat_texture = [&](const char* key) {
+    const std::string texture_item = item + "." + key;
+    const tinygltf::TextureInfo info = texture_info(context, member(*coat, key), texture_item);
+    return textures.texture_ref(info, info.texCoord, texture_item);
+  };
+  out.clearcoat_texture = coat_texture("clearcoatTexture");
+  out.clearcoat_roughness_texture = coat_texture("clearcoatRoughnessTexture");
+  if (member(*coat, "clearcoatNormalTexture") != nullptr && !normal_warned) {
+    context.warn(item + ".clearcoatNormalTexture",
+                 "is not supported; coats use the base's shading normal (said once per file)");
+    normal_warned = true;
+  }
+}
+
 }  // namespace
 
 void convert_materials(LoadContext& context) {
   TextureResolver textures(context);
+  bool coat_normal_warned = false;
   context.scene.materials.reserve(context.model.materials.size());
   for (std::size_t m = 0; m < context.model.materials.size(); ++m) {
     const tinygltf::Material& source = context.model.materials[m];
@@ -200,6 +257,7 @@ void convert_materials(LoadContext& context) {
                                                  occlusion.texCoord, item + ".occlusionTexture");
     out.occlusion_texture.scale =
         std::isfinite(occlusion.strength) ? std::clamp(float(occlusion.strength), 0.0f, 1.0f) : 1.0f;
+    convert_clearcoat(context, textures, source, item, out, coat_normal_warned);
     context.scene.materials.push_back(std::move(out));
   }
 }

@@ -12,7 +12,7 @@ namespace {
 // Extensions whose meaning the loader implements (or that need nothing from it).
 constexpr const char* kSupportedExtensions[] = {
     "KHR_lights_punctual", "KHR_texture_transform", "KHR_materials_emissive_strength",
-    "KHR_mesh_quantization"};
+    "KHR_mesh_quantization", "KHR_materials_clearcoat"};
 
 }  // namespace
 

@@ -59,6 +59,11 @@ struct Material {
   TextureRef normal_texture;              // linear, tangent space
   TextureRef emissive_texture;            // sRGB
   TextureRef occlusion_texture;           // linear, R channel
+  // KHR_materials_clearcoat (0 = no coat); the coat normal map is not supported.
+  float clearcoat_factor = 0.0f;
+  float clearcoat_roughness_factor = 0.0f;
+  TextureRef clearcoat_texture;            // linear, R channel
+  TextureRef clearcoat_roughness_texture;  // linear, G channel
 };
 
 // One glTF primitive as an indexed triangle list in object space.
