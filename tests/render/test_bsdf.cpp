@@ -283,16 +283,17 @@ TEST_CASE("bsdf: a clear coat creates no energy and its sampling matches its pdf
       const glm::vec3 wo = direction_from_angle(0.9f);
       glm::vec3 sampled(0.0f);
       const int n = 400000;
-      int valid = 0;
+      int valid = 0, pdf_mismatches = 0;
       for (int i = 0; i < n; ++i) {
         const float u = rng.next_float();
         const GltfBsdf::Sample s = bsdf.sample(wo, u, rng.next_2d());
         if (s.pdf > 0.0f) {
           sampled += s.weight;
           ++valid;
-          REQUIRE(s.pdf == Approx(bsdf.pdf(wo, s.wi)).epsilon(1e-5));
+          if (std::abs(s.pdf - bsdf.pdf(wo, s.wi)) > 1e-5f * s.pdf) ++pdf_mismatches;
         }
       }
+      REQUIRE(pdf_mismatches == 0);  // sample() reports the density pdf() gives
       sampled /= static_cast<float>(n);
       const glm::vec3 reference = albedo_uniform(bsdf, wo);
       INFO("coat roughness " << coat_roughness << " clearcoat " << clearcoat);

@@ -232,3 +232,15 @@ write("bad_node_index.gltf", one_triangle(**{"scenes/0/nodes": [3]}))
 doc = with_blob(one_triangle(), lambda blob: struct.pack("<f", float("nan")) + blob[4:])
 write("nan_position.gltf", doc)
 write("lines_only.gltf", one_triangle(**{"meshes/0/primitives/0/mode": 1}))
+
+# --- KHR_materials_clearcoat: a factor to clamp, a factor that is not a number, a missing texture
+def coated_triangle(coat):
+    b = Builder()
+    p = b.floats(TRIANGLE, "VEC3", 3)
+    return b.gltf(extensionsUsed=["KHR_materials_clearcoat"], scenes=[{"nodes": [0]}], nodes=[{"mesh": 0}],
+                  materials=[{"extensions": {"KHR_materials_clearcoat": coat}}],
+                  meshes=[{"primitives": [{"attributes": {"POSITION": p}, "material": 0}]}])
+
+write("clearcoat_clamped.gltf", coated_triangle({"clearcoatFactor": 1.5, "clearcoatRoughnessFactor": 0.25}))
+write("clearcoat_not_number.gltf", coated_triangle({"clearcoatFactor": 1, "clearcoatRoughnessFactor": "smooth"}))
+write("clearcoat_bad_texture.gltf", coated_triangle({"clearcoatFactor": 1, "clearcoatTexture": {"index": 3}}))
