@@ -339,3 +339,43 @@ TEST_CASE("bsdf: a smooth coat puts a sharp highlight over a rough base, Shading
     REQUIRE(at_point.sample(u, u2).wi == bsdf.sample(o, u, u2).wi);
   }
 }
+
+TEST_CASE("bsdf: a clear coat with its own (tilted) normal samples what it evaluates", "[unit][bsdf]") {
+  Pcg32 rng(29, 3);
+  GltfBsdf bsdf{glm::vec3(0.7f, 0.5f, 0.2f), 0.0f, 0.7f, 1.0f, 0.4f};
+  bsdf.coat_normal = glm::normalize(glm::vec3(0.35f, -0.2f, 1.0f));
+  for (float theta : {0.3f, 1.1f}) {
+    const glm::vec3 wo = direction_from_angle(theta);
+    const ShadingBsdf at_point(bsdf, wo);
+    glm::vec3 sampled(0.0f);
+    const int n = 400000;
+    int valid = 0, mismatches = 0;
+    for (int i = 0; i < n; ++i) {
+      const float u = rng.next_float();
+      const glm::vec2 u2 = rng.next_2d();
+      const GltfBsdf::Sample s = bsdf.sample(wo, u, u2);
+      if (at_point.sample(u, u2).wi != s.wi) ++mismatches;
+      if (s.pdf > 0.0f) {
+        sampled += s.weight;
+        ++valid;
+        if (std::abs(at_point.evaluate(s.wi).pdf - s.pdf) > 1e-4f * s.pdf) ++mismatches;
+      }
+    }
+    INFO("theta " << theta);
+    REQUIRE(mismatches == 0);
+    const glm::vec3 reference = albedo_uniform(bsdf, wo);
+    sampled /= static_cast<float>(n);
+    REQUIRE(sampled.x <= 1.01f);
+    REQUIRE(sampled.x == Approx(reference.x).epsilon(0.01));
+    double total = 0.0;
+    const int m = 400;
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j) {
+        const float z = (static_cast<float>(i) + 0.5f) / static_cast<float>(m);
+        const float phi = 2.0f * kPi * (static_cast<float>(j) + 0.5f) / static_cast<float>(m);
+        const float r = std::sqrt(1.0f - z * z);
+        total += bsdf.pdf(wo, {r * std::cos(phi), r * std::sin(phi), z});
+      }
+    REQUIRE(total * 2.0 * kPi / (m * m) == Approx(static_cast<double>(valid) / n).epsilon(0.01));
+  }
+}

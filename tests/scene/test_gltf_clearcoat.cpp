@@ -49,9 +49,14 @@ TEST_CASE("scene: KHR_materials_clearcoat factors and textures of ClearCoatTest"
   CHECK(scene.materials[7].clearcoat_roughness_factor == 1.0f);
   CHECK(scene.materials[7].clearcoat_roughness_texture.present());
   CHECK_FALSE(scene.materials[7].clearcoat_texture.present());
-  // The extension is known now; the coat normal maps (two materials) are said once.
-  CHECK(warnings_containing(scene, "KHR_materials_clearcoat is ignored") == 0);
-  CHECK(warnings_containing(scene, "clearcoatNormalTexture") == 1);
+  // CoatNorm_Coated and SharedNorm_Coated have a coat normal map, BaseNorm_Coated only a base one.
+  CHECK(scene.materials[13].clearcoat_normal_texture.present());
+  CHECK(scene.materials[13].clearcoat_normal_texture.scale == 1.0f);
+  CHECK_FALSE(scene.materials[13].normal_texture.present());
+  CHECK(scene.materials[16].clearcoat_normal_texture.present());
+  CHECK_FALSE(scene.materials[10].clearcoat_normal_texture.present());
+  CHECK(scene.materials[10].normal_texture.present());
+  CHECK(warnings_containing(scene, "KHR_materials_clearcoat") == 0);
 }
 
 TEST_CASE("scene: bad KHR_materials_clearcoat values are clamped with a warning or refused in one line", "[unit]") {

@@ -133,13 +133,15 @@ float GltfBsdf::coat_alpha() const { return std::max(clearcoat_roughness * clear
 
 float GltfBsdf::coat_weight(const glm::vec3& wo) const {
   if (clearcoat <= 0.0f) return 0.0f;
-  return clearcoat * schlick(glm::vec3(0.04f), wo.z).x;
+  const float cos_o = glm::dot(wo, coat_normal);
+  return cos_o > 0.0f ? clearcoat * schlick(glm::vec3(0.04f), cos_o).x : 0.0f;
 }
 
 float GltfBsdf::coat_probability(const glm::vec3& wo) const {
   if (clearcoat <= 0.0f || wo.z <= 0.0f) return 0.0f;
   // The coat's share against an estimate of the base's albedo under it.
   const float coat = coat_weight(wo);
+  if (coat <= 0.0f) return 0.0f;
   const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base_color, metallic);
   const float specular = luminance(schlick(f0, wo.z));
   const float base = (1.0f - coat) * (specular + luminance(base_color * (1.0f - metallic)) * (1.0f - specular));
@@ -167,7 +169,9 @@ glm::vec3 GltfBsdf::eval_cos(const glm::vec3& wo, const glm::vec3& wi) const {
   glm::vec3 f_cos = glm::mix(dielectric, metal, metallic) * wi.z;
   if (clearcoat > 0.0f) {
     const float coat = coat_weight(wo);
-    f_cos = f_cos * (1.0f - coat) + glm::vec3(coat * coat_shape(h.z, wo.z, wi.z, coat_alpha()) * wi.z);
+    const float cos_o = glm::dot(wo, coat_normal), cos_i = glm::dot(wi, coat_normal);
+    const float lobe = cos_i > 0.0f ? coat_shape(glm::dot(h, coat_normal), cos_o, cos_i, coat_alpha()) : 0.0f;
+    f_cos = f_cos * (1.0f - coat) + glm::vec3(coat * lobe * wi.z);
   }
   return f_cos;
 }
@@ -191,7 +195,10 @@ float GltfBsdf::pdf(const glm::vec3& wo, const glm::vec3& wi) const {
   const float base = p_specular * specular + (1.0f - p_specular) * wi.z * kInvPi;
   if (clearcoat <= 0.0f) return base;
   const float ca = coat_alpha();
-  const float coat = wo_h > 0.0f ? ggx_g1(wo, ca) * ggx_distribution(h.z, ca) / (4.0f * wo.z) : 0.0f;
+  const float cos_o = glm::dot(wo, coat_normal);
+  const float coat = wo_h > 0.0f && cos_o > 0.0f ? ggx_g1(glm::vec3(0.0f, 0.0f, cos_o), ca) *
+                                                       ggx_distribution(glm::dot(h, coat_normal), ca) / (4.0f * cos_o)
+                                                 : 0.0f;
   const float p_coat = coat_probability(wo);
   return p_coat * coat + (1.0f - p_coat) * base;
 }
@@ -201,7 +208,8 @@ GltfBsdf::Sample GltfBsdf::sample(const glm::vec3& wo, float u_lobe, glm::vec2 u
   if (wo.z <= 0.0f) return result;
   const float p_coat = coat_probability(wo);
   if (u_lobe < p_coat) {
-    result.wi = glm::reflect(-wo, sample_ggx_visible_normal(wo, coat_alpha(), u2));
+    const Frame coat_frame = Frame::from_normal(coat_normal);
+    result.wi = glm::reflect(-wo, coat_frame.to_world(sample_ggx_visible_normal(coat_frame.to_local(wo), coat_alpha(), u2)));
   } else {
     if (p_coat > 0.0f) u_lobe = (u_lobe - p_coat) / (1.0f - p_coat);
     if (u_lobe < specular_probability(wo)) {
@@ -226,9 +234,11 @@ ShadingBsdf::ShadingBsdf(const GltfBsdf& bsdf, const glm::vec3& wo)
                    (1.0f - dielectric_albedo().mean(bsdf.roughness))),
       g1_out_(ggx_g1(wo, alpha_)),
       coat_weight_(wo.z > 0.0f ? bsdf.coat_weight(wo) : 0.0f),
+      coat_normal_(bsdf.coat_normal),
+      coat_cos_out_(glm::dot(wo, bsdf.coat_normal)),
       coat_alpha_(bsdf.coat_alpha()),
-      p_coat_(bsdf.coat_probability(wo)),
-      coat_g1_out_(coat_weight_ > 0.0f ? ggx_g1(wo, coat_alpha_) : 0.0f) {}
+      p_coat_(wo.z > 0.0f ? bsdf.coat_probability(wo) : 0.0f),
+      coat_g1_out_(coat_weight_ > 0.0f ? ggx_g1(glm::vec3(0.0f, 0.0f, coat_cos_out_), coat_alpha_) : 0.0f) {}
 
 ShadingBsdf::Evaluation ShadingBsdf::evaluate(const glm::vec3& wi) const {
   Evaluation result;
@@ -247,12 +257,17 @@ ShadingBsdf::Evaluation ShadingBsdf::evaluate(const glm::vec3& wi) const {
   result.pdf = p_specular_ * specular_pdf + (1.0f - p_specular_) * wi.z * kInvPi;
   if (coat_weight_ > 0.0f) {
     // The coat reflects c F(n.v) through its own GGX lobe; the base keeps the rest.
-    const float coat_distribution = ggx_distribution(h.z, coat_alpha_);
-    const float coat = coat_weight_ * coat_distribution * smith_visibility(wo_.z, wi.z, coat_alpha_) * wi.z;
+    const float cos_i = glm::dot(wi, coat_normal_);
+    const float coat_distribution = cos_i > 0.0f ? ggx_distribution(glm::dot(h, coat_normal_), coat_alpha_) : 0.0f;
+    const float coat =
+        coat_weight_ * coat_distribution * smith_visibility(coat_cos_out_, std::max(cos_i, 0.0f), coat_alpha_) * wi.z;
     const float kept = 1.0f - coat_weight_;
     result.f_cos = result.f_cos * kept + glm::vec3(coat);
     result.diffuse_f_cos *= kept;
-    const float coat_pdf = wo_h > 0.0f ? coat_g1_out_ * coat_distribution / (4.0f * wo_.z) : 0.0f;
+    // The visible-normal density of the coat's lobe, the same whether or not wi is below the coat.
+    const float coat_pdf = wo_h > 0.0f ? coat_g1_out_ * ggx_distribution(glm::dot(h, coat_normal_), coat_alpha_) /
+                                             (4.0f * coat_cos_out_)
+                                       : 0.0f;
     result.pdf = p_coat_ * coat_pdf + (1.0f - p_coat_) * result.pdf;
   }
   return result;
@@ -262,7 +277,8 @@ GltfBsdf::Sample ShadingBsdf::sample(float u_lobe, glm::vec2 u2) const {
   GltfBsdf::Sample result;
   if (wo_.z <= 0.0f) return result;
   if (u_lobe < p_coat_) {
-    result.wi = glm::reflect(-wo_, sample_ggx_visible_normal(wo_, coat_alpha_, u2));
+    const Frame coat_frame = Frame::from_normal(coat_normal_);
+    result.wi = glm::reflect(-wo_, coat_frame.to_world(sample_ggx_visible_normal(coat_frame.to_local(wo_), coat_alpha_, u2)));
   } else {
     if (p_coat_ > 0.0f) u_lobe = (u_lobe - p_coat_) / (1.0f - p_coat_);
     if (u_lobe < p_specular_) {

@@ -6,8 +6,8 @@
 // BRDF never reflects more than it receives (see eval_cos).
 // KHR_materials_clearcoat layers a dielectric GGX coat (IOR 1.5, F0 = 0.04, its
 // own roughness) over that BRDF as the extension's reference does:
-// f = base (1 - c F(n.v)) + c F(n.v) D V, c = clearcoat, F Schlick's at n.v. The
-// coat shares the base's shading normal (clearcoatNormalTexture is not supported).
+// f = base (1 - c F(n.v)) + c F(n.v) D V, c = clearcoat, F Schlick's at n.v, with
+// n the coat's own normal (its normal map, else the unmapped surface normal).
 // Directions are in the local shading frame (+Z = shading normal) and point away
 // from the surface.
 #pragma once
@@ -22,6 +22,7 @@ struct GltfBsdf {
   float roughness = 1.0f;
   float clearcoat = 0.0f;            // KHR_materials_clearcoat: 0 = no coat
   float clearcoat_roughness = 0.0f;
+  glm::vec3 coat_normal{0.0f, 0.0f, 1.0f};  // unit, in the local shading frame
 
   float alpha() const;  // GGX alpha = roughness^2, clamped away from 0
   float coat_alpha() const;
@@ -71,6 +72,8 @@ class ShadingBsdf {
   float diffuse_out_;  // (1 - E(wo)) / (1 - E_avg)
   float g1_out_;
   float coat_weight_;  // c F(n.v), 0 without a coat
+  glm::vec3 coat_normal_;
+  float coat_cos_out_;  // wo . coat normal
   float coat_alpha_;
   float p_coat_;
   float coat_g1_out_;

@@ -17,8 +17,12 @@ namespace {
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
 
-GltfBsdf bsdf_of(const SurfacePoint& surface) {
-  return {surface.base_color, surface.metallic, surface.roughness, surface.clearcoat, surface.clearcoat_roughness};
+GltfBsdf bsdf_of(const SurfacePoint& surface, const Frame& frame) {
+  GltfBsdf bsdf{surface.base_color, surface.metallic, surface.roughness, surface.clearcoat, surface.clearcoat_roughness};
+  // Exactly +Z when the coat follows the shading normal (no normal map on either).
+  if (surface.clearcoat > 0.0f && surface.coat_normal != surface.shading_normal)
+    bsdf.coat_normal = frame.to_local(surface.coat_normal);
+  return bsdf;
 }
 
 // Shadow-ray test towards a light sample; true when nothing blocks it.
@@ -253,7 +257,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     if (bounce >= settings.max_bounces) break;
 
     const Frame frame = Frame::from_normal(surface.shading_normal);
-    const ShadingBsdf bsdf(bsdf_of(surface), frame.to_local(-direction));
+    const ShadingBsdf bsdf(bsdf_of(surface, frame), frame.to_local(-direction));
     const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
 
     const DirectLight direct = direct_light(scene, surface, bsdf, frame, point, rng, rays);

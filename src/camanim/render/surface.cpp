@@ -63,7 +63,8 @@ class PointLookups {
 bool has_texture(const Material& material) {
   return material.base_color_texture.present() || material.metallic_roughness_texture.present() ||
          material.normal_texture.present() || material.emissive_texture.present() || material.occlusion_texture.present() ||
-         material.clearcoat_texture.present() || material.clearcoat_roughness_texture.present();
+         material.clearcoat_texture.present() || material.clearcoat_roughness_texture.present() ||
+         material.clearcoat_normal_texture.present();
 }
 
 }  // namespace
@@ -151,7 +152,9 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
   }
 
   PointLookups lookups(textures, coords);
-  if (material.normal_texture.present()) {
+  const glm::vec3 unmapped = ns;
+  // A tangent-space normal map applied to the interpolated normal (the base's, or the clear coat's).
+  const auto map_normal = [&](const TextureRef& map) {
     const glm::mat3 world_from_object3(instance.world_from_object);
     glm::vec3 tangent;
     float handedness = 1.0f;
@@ -161,7 +164,7 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
       handedness = t.w < 0.0f ? -1.0f : 1.0f;
     } else {
       // Per-triangle tangent from the UV layout (dP/du) when the file gives none.
-      const auto& uvs = material.normal_texture.texcoord == 1 ? primitive.texcoords1 : primitive.texcoords0;
+      const auto& uvs = map.texcoord == 1 ? primitive.texcoords1 : primitive.texcoords0;
       glm::vec3 dp_du(0.0f);
       if (!uvs.empty()) {
         const glm::vec2 d1 = uvs[primitive.indices[base + 1]] - uvs[primitive.indices[base]];
@@ -174,25 +177,32 @@ SurfacePoint resolve_surface(const SceneGeometry& geometry, const TraceHit& hit,
       }
       tangent = world_from_object3 * dp_du;
     }
-    tangent -= ns * glm::dot(ns, tangent);
+    tangent -= unmapped * glm::dot(unmapped, tangent);
     if (glm::dot(tangent, tangent) > 1e-20f) {
       tangent = glm::normalize(tangent);
-      const glm::vec3 bitangent = glm::cross(ns, tangent) * handedness;
-      const glm::vec4 texel = lookups.sample(material.normal_texture, false);
-      const float scale = material.normal_texture.scale;
+      const glm::vec3 bitangent = glm::cross(unmapped, tangent) * handedness;
+      const glm::vec4 texel = lookups.sample(map, false);
+      const float scale = map.scale;
       const glm::vec3 local(scale * (2.0f * texel.x - 1.0f), scale * (2.0f * texel.y - 1.0f), 2.0f * texel.z - 1.0f);
-      const glm::vec3 mapped = local.x * tangent + local.y * bitangent + local.z * ns;
-      if (glm::dot(mapped, mapped) > 1e-20f) ns = glm::normalize(mapped);
+      const glm::vec3 mapped = local.x * tangent + local.y * bitangent + local.z * unmapped;
+      if (glm::dot(mapped, mapped) > 1e-20f) return glm::normalize(mapped);
     }
-  }
+    return unmapped;
+  };
+  if (material.normal_texture.present()) ns = map_normal(material.normal_texture);
+  glm::vec3 coat_normal = material.clearcoat_factor > 0.0f && material.clearcoat_normal_texture.present()
+                              ? map_normal(material.clearcoat_normal_texture)
+                              : unmapped;
 
   surface.front_face = glm::dot(ng, direction) < 0.0f;
   if (!surface.front_face) {
     ng = -ng;
     ns = -ns;
+    coat_normal = -coat_normal;
   }
   surface.geometric_normal = ng;
   surface.shading_normal = ns;
+  surface.coat_normal = coat_normal;
 
   glm::vec4 base_color = material.base_color_factor;
   if (material.base_color_texture.present())

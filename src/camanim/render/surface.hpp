@@ -34,6 +34,7 @@ struct SurfacePoint {
   float roughness = 1.0f;
   float clearcoat = 0.0f;  // KHR_materials_clearcoat
   float clearcoat_roughness = 0.0f;
+  glm::vec3 coat_normal{0.0f, 0.0f, 1.0f};  // unit, same side: the coat's normal map or the unmapped normal
   glm::vec3 emission{0.0f};  // radiance leaving the surface towards the ray
   float occlusion = 1.0f;    // baked ambient occlusion (occlusionTexture)
 };

@@ -168,9 +168,9 @@ float unit_factor(LoadContext& context, const tinygltf::Value& object, const cha
   return std::clamp(float(*factor), 0.0f, 1.0f);
 }
 
-// KHR_materials_clearcoat: the coat's strength (R) and roughness (G) with their textures.
+// KHR_materials_clearcoat: the coat's strength (R), roughness (G) and normal map.
 void convert_clearcoat(LoadContext& context, TextureResolver& textures, const tinygltf::Material& source,
-                       const std::string& material_item, Material& out, bool& normal_warned) {
+                       const std::string& material_item, Material& out) {
   const tinygltf::Value* coat = extension(source.extensions, "KHR_materials_clearcoat");
   if (coat == nullptr) return;
   const std::string item = material_item + ".extensions.KHR_materials_clearcoat";
@@ -184,10 +184,10 @@ void convert_clearcoat(LoadContext& context, TextureResolver& textures, const ti
   };
   out.clearcoat_texture = coat_texture("clearcoatTexture");
   out.clearcoat_roughness_texture = coat_texture("clearcoatRoughnessTexture");
-  if (member(*coat, "clearcoatNormalTexture") != nullptr && !normal_warned) {
-    context.warn(item + ".clearcoatNormalTexture",
-                 "is not supported; coats use the base's shading normal (said once per file)");
-    normal_warned = true;
+  out.clearcoat_normal_texture = coat_texture("clearcoatNormalTexture");
+  if (const tinygltf::Value* normal = member(*coat, "clearcoatNormalTexture"); normal != nullptr) {
+    const std::optional<double> scale = number(member(*normal, "scale"));
+    out.clearcoat_normal_texture.scale = scale ? float(*scale) : 1.0f;
   }
 }
 
@@ -195,7 +195,6 @@ void convert_clearcoat(LoadContext& context, TextureResolver& textures, const ti
 
 void convert_materials(LoadContext& context) {
   TextureResolver textures(context);
-  bool coat_normal_warned = false;
   context.scene.materials.reserve(context.model.materials.size());
   for (std::size_t m = 0; m < context.model.materials.size(); ++m) {
     const tinygltf::Material& source = context.model.materials[m];
@@ -257,7 +256,7 @@ void convert_materials(LoadContext& context) {
                                                  occlusion.texCoord, item + ".occlusionTexture");
     out.occlusion_texture.scale =
         std::isfinite(occlusion.strength) ? std::clamp(float(occlusion.strength), 0.0f, 1.0f) : 1.0f;
-    convert_clearcoat(context, textures, source, item, out, coat_normal_warned);
+    convert_clearcoat(context, textures, source, item, out);
     context.scene.materials.push_back(std::move(out));
   }
 }

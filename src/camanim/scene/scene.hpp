@@ -59,11 +59,12 @@ struct Material {
   TextureRef normal_texture;              // linear, tangent space
   TextureRef emissive_texture;            // sRGB
   TextureRef occlusion_texture;           // linear, R channel
-  // KHR_materials_clearcoat (0 = no coat); the coat normal map is not supported.
+  // KHR_materials_clearcoat (0 = no coat).
   float clearcoat_factor = 0.0f;
   float clearcoat_roughness_factor = 0.0f;
   TextureRef clearcoat_texture;            // linear, R channel
   TextureRef clearcoat_roughness_texture;  // linear, G channel
+  TextureRef clearcoat_normal_texture;     // linear, tangent space; none = the unmapped normal
 };
 
 // One glTF primitive as an indexed triangle list in object space.
