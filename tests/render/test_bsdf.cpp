@@ -25,6 +25,19 @@ glm::vec3 albedo_uniform(const GltfBsdf& bsdf, const glm::vec3& wo, int n = 512)
   return sum * (2.0f * kPi / static_cast<float>(n * n));
 }
 
+// The pdf integrated over the upper hemisphere by the midpoint rule in (cos theta, phi).
+double pdf_over_hemisphere(const GltfBsdf& bsdf, const glm::vec3& wo, int m = 400) {
+  double total = 0.0;
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < m; ++j) {
+      const float z = (static_cast<float>(i) + 0.5f) / static_cast<float>(m);
+      const float phi = 2.0f * kPi * (static_cast<float>(j) + 0.5f) / static_cast<float>(m);
+      const float r = std::sqrt(1.0f - z * z);
+      total += bsdf.pdf(wo, {r * std::cos(phi), r * std::sin(phi), z});
+    }
+  return total * 2.0 * kPi / (static_cast<double>(m) * m);
+}
+
 }  // namespace
 
 // Directional albedo by importance sampling, accurate for narrow lobes too.
@@ -107,16 +120,7 @@ TEST_CASE("bsdf: sampled directions follow pdf(), which integrates to one", "[un
       REQUIRE(sampled.z == Approx(reference.z).epsilon(0.01));
       // pdf integrates over the upper hemisphere to the share of samples that land there
       // (GGX reflections below the horizon are returned with pdf 0).
-      double total = 0.0;
-      const int m = 400;
-      for (int i = 0; i < m; ++i)
-        for (int j = 0; j < m; ++j) {
-          const float z = (static_cast<float>(i) + 0.5f) / static_cast<float>(m);
-          const float phi = 2.0f * kPi * (static_cast<float>(j) + 0.5f) / static_cast<float>(m);
-          const float r = std::sqrt(1.0f - z * z);
-          total += bsdf.pdf(wo, {r * std::cos(phi), r * std::sin(phi), z});
-        }
-      REQUIRE(total * 2.0 * kPi / (m * m) == Approx(static_cast<double>(valid) / n).epsilon(0.01));
+      REQUIRE(pdf_over_hemisphere(bsdf, wo) == Approx(static_cast<double>(valid) / n).epsilon(0.01));
       if (metallic == 0.0f) REQUIRE(static_cast<double>(valid) / n > 0.9);
     }
   }
@@ -299,16 +303,7 @@ TEST_CASE("bsdf: a clear coat creates no energy and its sampling matches its pdf
       INFO("coat roughness " << coat_roughness << " clearcoat " << clearcoat);
       REQUIRE(sampled.x == Approx(reference.x).epsilon(0.01));
       REQUIRE(sampled.z == Approx(reference.z).epsilon(0.02));
-      double total = 0.0;
-      const int m = 400;
-      for (int i = 0; i < m; ++i)
-        for (int j = 0; j < m; ++j) {
-          const float z = (static_cast<float>(i) + 0.5f) / static_cast<float>(m);
-          const float phi = 2.0f * kPi * (static_cast<float>(j) + 0.5f) / static_cast<float>(m);
-          const float r = std::sqrt(1.0f - z * z);
-          total += bsdf.pdf(wo, {r * std::cos(phi), r * std::sin(phi), z});
-        }
-      REQUIRE(total * 2.0 * kPi / (m * m) == Approx(static_cast<double>(valid) / n).epsilon(0.01));
+      REQUIRE(pdf_over_hemisphere(bsdf, wo) == Approx(static_cast<double>(valid) / n).epsilon(0.01));
     }
 }
 
