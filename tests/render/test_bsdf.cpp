@@ -12,29 +12,29 @@ namespace {
 
 glm::vec3 direction_from_angle(float theta) { return {std::sin(theta), 0.0f, std::cos(theta)}; }
 
-// Integral of f cos over the hemisphere by stratified uniform sampling (independent of sample()).
-glm::vec3 albedo_uniform(const GltfBsdf& bsdf, const glm::vec3& wo, int n = 512) {
-  glm::vec3 sum(0.0f);
+// Sum of f(w) over the n x n cells' centres of the upper hemisphere, uniform in
+// (cos theta, phi), times the cell's solid angle: the midpoint rule.
+template <class Sum, class F>
+Sum over_hemisphere(int n, Sum sum, F f) {
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       const float z = (static_cast<float>(i) + 0.5f) / static_cast<float>(n);
       const float phi = 2.0f * kPi * (static_cast<float>(j) + 0.5f) / static_cast<float>(n);
       const float r = std::sqrt(1.0f - z * z);
-      sum += bsdf.eval_cos(wo, {r * std::cos(phi), r * std::sin(phi), z});
+      sum += f(glm::vec3(r * std::cos(phi), r * std::sin(phi), z));
     }
+  return sum;
+}
+
+// Integral of f cos over the hemisphere (independent of sample()).
+glm::vec3 albedo_uniform(const GltfBsdf& bsdf, const glm::vec3& wo, int n = 512) {
+  const glm::vec3 sum = over_hemisphere(n, glm::vec3(0.0f), [&](const glm::vec3& wi) { return bsdf.eval_cos(wo, wi); });
   return sum * (2.0f * kPi / static_cast<float>(n * n));
 }
 
-// The pdf integrated over the upper hemisphere by the midpoint rule in (cos theta, phi).
+// The pdf integrated over the upper hemisphere.
 double pdf_over_hemisphere(const GltfBsdf& bsdf, const glm::vec3& wo, int m = 400) {
-  double total = 0.0;
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j) {
-      const float z = (static_cast<float>(i) + 0.5f) / static_cast<float>(m);
-      const float phi = 2.0f * kPi * (static_cast<float>(j) + 0.5f) / static_cast<float>(m);
-      const float r = std::sqrt(1.0f - z * z);
-      total += bsdf.pdf(wo, {r * std::cos(phi), r * std::sin(phi), z});
-    }
+  const double total = over_hemisphere(m, 0.0, [&](const glm::vec3& wi) { return static_cast<double>(bsdf.pdf(wo, wi)); });
   return total * 2.0 * kPi / (static_cast<double>(m) * m);
 }
 
