@@ -91,6 +91,25 @@ float coat_shape(float cos_h, float cos_o, float cos_i, float alpha) {
   return ggx_distribution(cos_h, alpha) * smith_visibility(cos_o, cos_i, alpha);
 }
 
+// The coat lobe's visible-normal density of wi (through the half vector h), wo's
+// cosine to the coat normal cos_o > 0 and its masking g1_out.
+float coat_lobe_pdf(const glm::vec3& h, const glm::vec3& coat_normal, float cos_o, float g1_out, float alpha) {
+  return g1_out * ggx_distribution(glm::dot(h, coat_normal), alpha) / (4.0f * cos_o);
+}
+
+// One direction from the coat, GGX specular or diffuse lobe: u_lobe below p_coat
+// picks the coat, the rest of its range is rescaled for the base's two lobes.
+glm::vec3 sample_layered_lobes(const glm::vec3& wo, float u_lobe, glm::vec2 u2, float p_coat, const glm::vec3& coat_normal,
+                               float coat_alpha, float p_specular, float alpha) {
+  if (u_lobe < p_coat) {
+    const Frame coat_frame = Frame::from_normal(coat_normal);
+    return glm::reflect(-wo, coat_frame.to_world(sample_ggx_visible_normal(coat_frame.to_local(wo), coat_alpha, u2)));
+  }
+  if (p_coat > 0.0f) u_lobe = (u_lobe - p_coat) / (1.0f - p_coat);
+  if (u_lobe < p_specular) return glm::reflect(-wo, sample_ggx_visible_normal(wo, alpha, u2));
+  return sample_cosine_hemisphere(u2);
+}
+
 }  // namespace
 
 void prepare_bsdf_tables() { (void)dielectric_albedo(); }
@@ -196,9 +215,8 @@ float GltfBsdf::pdf(const glm::vec3& wo, const glm::vec3& wi) const {
   if (clearcoat <= 0.0f) return base;
   const float ca = coat_alpha();
   const float cos_o = glm::dot(wo, coat_normal);
-  const float coat = wo_h > 0.0f && cos_o > 0.0f ? ggx_g1(glm::vec3(0.0f, 0.0f, cos_o), ca) *
-                                                       ggx_distribution(glm::dot(h, coat_normal), ca) / (4.0f * cos_o)
-                                                 : 0.0f;
+  const float coat =
+      wo_h > 0.0f && cos_o > 0.0f ? coat_lobe_pdf(h, coat_normal, cos_o, ggx_g1(glm::vec3(0.0f, 0.0f, cos_o), ca), ca) : 0.0f;
   const float p_coat = coat_probability(wo);
   return p_coat * coat + (1.0f - p_coat) * base;
 }
@@ -206,19 +224,8 @@ float GltfBsdf::pdf(const glm::vec3& wo, const glm::vec3& wi) const {
 GltfBsdf::Sample GltfBsdf::sample(const glm::vec3& wo, float u_lobe, glm::vec2 u2) const {
   Sample result;
   if (wo.z <= 0.0f) return result;
-  const float p_coat = coat_probability(wo);
-  if (u_lobe < p_coat) {
-    const Frame coat_frame = Frame::from_normal(coat_normal);
-    result.wi = glm::reflect(-wo, coat_frame.to_world(sample_ggx_visible_normal(coat_frame.to_local(wo), coat_alpha(), u2)));
-  } else {
-    if (p_coat > 0.0f) u_lobe = (u_lobe - p_coat) / (1.0f - p_coat);
-    if (u_lobe < specular_probability(wo)) {
-      const glm::vec3 h = sample_ggx_visible_normal(wo, alpha(), u2);
-      result.wi = glm::reflect(-wo, h);
-    } else {
-      result.wi = sample_cosine_hemisphere(u2);
-    }
-  }
+  result.wi = sample_layered_lobes(wo, u_lobe, u2, coat_probability(wo), coat_normal, coat_alpha(), specular_probability(wo),
+                                   alpha());
   if (result.wi.z <= 0.0f) return result;
   result.pdf = pdf(wo, result.wi);
   if (result.pdf > 0.0f) result.weight = eval_cos(wo, result.wi) / result.pdf;
@@ -265,9 +272,7 @@ ShadingBsdf::Evaluation ShadingBsdf::evaluate(const glm::vec3& wi) const {
     result.f_cos = result.f_cos * kept + glm::vec3(coat);
     result.diffuse_f_cos *= kept;
     // The visible-normal density of the coat's lobe, the same whether or not wi is below the coat.
-    const float coat_pdf = wo_h > 0.0f ? coat_g1_out_ * ggx_distribution(glm::dot(h, coat_normal_), coat_alpha_) /
-                                             (4.0f * coat_cos_out_)
-                                       : 0.0f;
+    const float coat_pdf = wo_h > 0.0f ? coat_lobe_pdf(h, coat_normal_, coat_cos_out_, coat_g1_out_, coat_alpha_) : 0.0f;
     result.pdf = p_coat_ * coat_pdf + (1.0f - p_coat_) * result.pdf;
   }
   return result;
@@ -276,17 +281,7 @@ ShadingBsdf::Evaluation ShadingBsdf::evaluate(const glm::vec3& wi) const {
 GltfBsdf::Sample ShadingBsdf::sample(float u_lobe, glm::vec2 u2) const {
   GltfBsdf::Sample result;
   if (wo_.z <= 0.0f) return result;
-  if (u_lobe < p_coat_) {
-    const Frame coat_frame = Frame::from_normal(coat_normal_);
-    result.wi = glm::reflect(-wo_, coat_frame.to_world(sample_ggx_visible_normal(coat_frame.to_local(wo_), coat_alpha_, u2)));
-  } else {
-    if (p_coat_ > 0.0f) u_lobe = (u_lobe - p_coat_) / (1.0f - p_coat_);
-    if (u_lobe < p_specular_) {
-      result.wi = glm::reflect(-wo_, sample_ggx_visible_normal(wo_, alpha_, u2));
-    } else {
-      result.wi = sample_cosine_hemisphere(u2);
-    }
-  }
+  result.wi = sample_layered_lobes(wo_, u_lobe, u2, p_coat_, coat_normal_, coat_alpha_, p_specular_, alpha_);
   if (result.wi.z <= 0.0f) return result;
   const Evaluation evaluation = evaluate(result.wi);
   result.pdf = evaluation.pdf;
