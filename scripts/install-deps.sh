@@ -10,7 +10,8 @@ for option in "$@"; do
   case "$option" in
     # slurm-wlm and munge: the farm tests bring up a private one-node cluster (docs/farm.md).
     --with-test-data)
-      packages+=(assimp-testmodels python3 python3-jsonschema slurm-wlm munge blender)
+      # python3-numpy: tests/interchange/blender_check.py runs in Blender's (the system's) Python.
+      packages+=(assimp-testmodels python3 python3-jsonschema python3-numpy slurm-wlm munge blender)
       # npm for the Khronos glTF Validator (below); a node from elsewhere already brings its own npm.
       if ! command -v npm >/dev/null; then packages+=(npm); fi
       ;;

@@ -7,6 +7,9 @@ target_link_libraries(camanim_core PUBLIC glm::glm PRIVATE camanim_warnings)
 target_compile_definitions(camanim_core PUBLIC
   CAMANIM_VERSION="${PROJECT_VERSION}"
   $<$<BOOL:${CAMANIM_RENDERING}>:CAMANIM_RENDERING=1>)
+# Pixels must not depend on the machine: no fused multiply-adds where the source
+# says a * b + c (GCC contracts by default wherever the target has FMA).
+target_compile_options(camanim_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 
 add_subdirectory(camanim/base)
 add_subdirectory(camanim/anim)

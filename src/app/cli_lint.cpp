@@ -125,11 +125,19 @@ void add_lint_command(CLI::App& app, CommandAction& action) {
   command->add_option("--gltf-scene", scene.scene_index, "glTF scene index (default: the file's default scene)");
   command->add_flag("--lenient", scene.lenient, "Load the scene with missing textures (warn instead of failing)");
   command->add_flag("--allow-outside-uris", scene.allow_outside_uris, "Let the scene's buffers and images lie outside its folder");
+  command->add_option("--animation", scene.animation,
+                      "The scene's node animation the checks see, as render's --animation: all (the default), none "
+                      "(the rest pose), or one animation's name or index")
+      ->capture_default_str();
+  command->add_option("--scene-time-offset", scene.scene_time_offset,
+                      "Seconds added to the path's time to get the scene animation's time, as render's")
+      ->check(CLI::Range(-1e9, 1e9));
   scene_footer =
       "\nWith --scene, Embree rays also report (merged into frame ranges, with times and the nearest key): frames "
       "with the camera inside closed geometry; moves between frames whose swept sphere (--camera-radius) touches "
       "geometry; keys inside closed geometry; geometry in view closer than --near-clearance; views where geometry "
-      "covers less than --min-coverage. See docs/lint.md.";
+      "covers less than --min-coverage. An animated scene is checked as it stands at each frame's time (a move, as at its "
+      "first frame) and each key's. See docs/lint.md.";
 #endif
   command->footer(
       "Checks: consecutive keys more than 120 degrees apart; look-at up vectors within 5 degrees of the "

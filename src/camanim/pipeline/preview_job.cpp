@@ -180,7 +180,8 @@ PreviewReport run_preview_job(const PreviewJob& job, std::ostream& log, bool log
   const std::vector<std::string> shot_caption = describe_shot(job.shot.scene_file.filename().string(),
                                                               job.shot.path_file.filename().string(), shot, plot, overlay_options.unit);
   // Where the path meets the scene (scene-aware lint's collisions and frames inside geometry): drawn red.
-  overlay_options.flagged = lint_scene(path, shot, session.render_scene().tracer()).colliding;
+  overlay_options.flagged =
+      lint_scene(path, shot, session.render_scene().tracer(), {}, [&](double t) { session.pose_at_shot_time(t); }).colliding;
   if (!overlay_options.flagged.empty())
     warn(report, log, located_message(path.source, "", "the path collides with the scene in " +
                                                            describe_spans(overlay_options.flagged) +

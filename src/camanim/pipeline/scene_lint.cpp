@@ -38,6 +38,11 @@ struct ShotContext {
   const Shot& shot;
   const render::RayTracer& tracer;
   std::vector<KeyPass> keys;  // the keys the shot passes, in order
+  const ScenePoser& pose;     // empty: the scene as the tracer stands
+
+  void pose_at(double shot_time) const {
+    if (pose) pose(shot_time);
+  }
 };
 
 std::string object_name(const ShotContext& context, int instance) {
@@ -129,6 +134,7 @@ std::vector<FrameProbe> probe_frames(const ShotContext& context, const SceneLint
   for (int f = 0; f < count; ++f) {
     FrameProbe& probe = probes[static_cast<std::size_t>(f)];
     const PathSample sample = shot.sample(f);
+    context.pose_at(shot.frame_time(f));
     probe.inside = render::inside_closed_geometry(context.tracer, sample.pose.position);
     rays += probe.inside.rays;
     if (f + 1 < count) {
@@ -186,6 +192,7 @@ void report_collisions(const ShotContext& context, const SceneLintLimits& limits
 
 void report_keys(const ShotContext& context, std::vector<SceneFinding>& out, std::uint64_t& rays) {
   for (const KeyPass& key : context.keys) {
+    context.pose_at(key.shot_time);
     const render::InsideTest inside = render::inside_closed_geometry(context.tracer, key.position);
     rays += inside.rays;
     if (!inside.inside()) continue;
@@ -254,10 +261,10 @@ void check_scene_lint_limits(const SceneLintLimits& limits) {
 }
 
 SceneLintReport lint_scene(const CameraPath& path, const Shot& shot, const render::RayTracer& tracer,
-                           const SceneLintLimits& limits) {
+                           const SceneLintLimits& limits, const ScenePoser& pose) {
   const auto start = Clock::now();
   SceneLintReport report;
-  const ShotContext context{path, shot, tracer, plot_path(path, shot, 1.0).keys};
+  const ShotContext context{path, shot, tracer, plot_path(path, shot, 1.0).keys, pose};
   const std::vector<FrameProbe> probes = probe_frames(context, limits, report.rays);
   report_inside(context, probes, report.findings);
   report_collisions(context, limits, probes, report.findings);
@@ -281,7 +288,17 @@ SceneLintReport lint_scene_file(const CameraPath& path, const SceneLintJob& job,
   SceneLibrary library;
   const LoadedScene loaded = library.get(spec, log);
   const Shot shot(path);
-  SceneLintReport report = lint_scene(path, shot, loaded.render_scene->tracer(), job.limits);
+  RenderScene& render_scene = *loaded.render_scene;
+  // Made even for a still scene: it checks the --animation choice as render does.
+  const SceneAnimator animator(*loaded.scene, choose_clips(*loaded.scene, job.animation, "--animation"));
+  ScenePoser pose;
+  if (render_scene.animatable()) {
+    pose = [&](double shot_time) {
+      const double t = shot_time + job.scene_time_offset;
+      render_scene.pose(animator, t, t, true);
+    };
+  }
+  SceneLintReport report = lint_scene(path, shot, render_scene.tracer(), job.limits, pose);
   report.load_seconds = loaded.load_seconds + loaded.build_seconds;
   return report;
 }

@@ -6,12 +6,14 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "camanim/path/path_file.hpp"
 #include "camanim/render/ray_tracer.hpp"
+#include "camanim/scene/scene_animation.hpp"
 #include "camanim/sequence/lint.hpp"
 #include "camanim/sequence/shot.hpp"
 
@@ -51,10 +53,16 @@ struct SceneLintReport {
   double load_seconds = 0.0;  // lint_scene_file: loading the scene and building its BVH
 };
 
+// Puts an animated scene's instances where they are at a shot time (the
+// keyframes' time), so that each check sees the scene as the camera meets it.
+using ScenePoser = std::function<void(double shot_time)>;
+
 // Checks every frame of the shot and every move between consecutive frames.
-// Limits must be valid (see check_scene_lint_limits).
+// Limits must be valid (see check_scene_lint_limits). With `pose`, each frame,
+// and the move from it to the next, is checked against the scene posed at the
+// frame's time, and each key at the key's time; without it, as the tracer stands.
 SceneLintReport lint_scene(const CameraPath& path, const Shot& shot, const render::RayTracer& tracer,
-                           const SceneLintLimits& limits = {});
+                           const SceneLintLimits& limits = {}, const ScenePoser& pose = {});
 
 // Throws InputError naming the option when a limit is negative, not finite or out of range.
 void check_scene_lint_limits(const SceneLintLimits& limits);
@@ -64,6 +72,10 @@ struct SceneLintJob {
   int scene_index = -1;  // glTF scene; -1 = the file's default
   bool lenient = false;
   bool allow_outside_uris = false;
+  // The scene's node animation the checks see (as render's --animation), and
+  // the seconds added to the path's time to get the animation's time.
+  std::string animation = kDefaultAnimationChoice;
+  double scene_time_offset = 0.0;
   SceneLintLimits limits;
 };
 

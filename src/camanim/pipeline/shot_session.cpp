@@ -65,6 +65,12 @@ void ShotSession::pose_scene(int frame, FrameStats* stats) const {
   }
 }
 
+void ShotSession::pose_at_shot_time(double shot_time) const {
+  if (!scene_.render_scene->animatable()) return;
+  const double t = shot_time + plan_.spec().scene_time_offset;
+  scene_.render_scene->pose(*animator_, t, t, true);
+}
+
 RenderedFrame ShotSession::render(int frame, std::uint64_t seed) const {
   RenderedFrame result;
   render(frame, seed, result);

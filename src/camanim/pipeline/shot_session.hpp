@@ -58,6 +58,9 @@ class ShotSession {
   FrameBuffer render_view(const FrameCamera& camera, int frame) const;
   // One pixel of `frame`, exactly as render() computes it (batches = 1).
   glm::vec4 render_pixel(int frame, int x, int y) const;
+  // Poses the animated instances as they stand at a shot time (the keyframes'
+  // time; no exposure), for checks that cast rays between frames (scene lint).
+  void pose_at_shot_time(double shot_time) const;
 
   // The settings as one line of text: the camanim:settings header entry.
   // `extra` adds what a sink changes about the written file (e.g. "overlay=path").

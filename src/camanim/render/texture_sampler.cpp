@@ -5,8 +5,6 @@
 #include <cmath>
 #include <optional>
 
-#include <emmintrin.h>
-
 #include "camanim/image/srgb.hpp"
 
 namespace camanim::render {
@@ -46,9 +44,12 @@ int wrap_texel(int index, int size, WrapMode mode) {
   return ((index % size) + size) % size;
 }
 
-// Texel reads in SSE2 (the x86-64 baseline), four channels at once: the same
-// IEEE operations as glm's scalar vec4 code (no FMA contraction on the
-// baseline), so lookups are bit-identical to it, without the call per texel.
+// Texel reads four channels at once in GCC/Clang vector types (SSE2 on x86-64,
+// NEON elsewhere): the same IEEE operations as glm's scalar vec4 code (the build
+// turns FMA contraction off), so lookups are bit-identical to it, without the
+// call per texel.
+using Lanes4 = float __attribute__((vector_size(16)));
+
 const std::array<float, 256>& unorm_table() {
   static const std::array<float, 256> table = [] {
     std::array<float, 256> values{};
@@ -58,19 +59,19 @@ const std::array<float, 256>& unorm_table() {
   return table;
 }
 
-inline __m128 fetch(const MipLevel& level, std::uint32_t texel, bool srgb) {
+inline Lanes4 fetch(const MipLevel& level, std::uint32_t texel, bool srgb) {
   const std::uint8_t* rgba = &level.rgba[static_cast<std::size_t>(texel) * 4];
   const auto& unorm = unorm_table();
   if (srgb) {
     const auto& table = srgb_table();
-    return _mm_setr_ps(table[rgba[0]], table[rgba[1]], table[rgba[2]], unorm[rgba[3]]);
+    return Lanes4{table[rgba[0]], table[rgba[1]], table[rgba[2]], unorm[rgba[3]]};
   }
-  return _mm_setr_ps(unorm[rgba[0]], unorm[rgba[1]], unorm[rgba[2]], unorm[rgba[3]]);
+  return Lanes4{unorm[rgba[0]], unorm[rgba[1]], unorm[rgba[2]], unorm[rgba[3]]};
 }
 
 // glm::mix(a, b, t): a * (1 - t) + b * t.
-inline __m128 mix(__m128 a, __m128 b, float t) {
-  return _mm_add_ps(_mm_mul_ps(a, _mm_set1_ps(1.0f - t)), _mm_mul_ps(b, _mm_set1_ps(t)));
+inline Lanes4 mix(Lanes4 a, Lanes4 b, float t) {
+  return a * (1.0f - t) + b * t;
 }
 
 // One nearest or bilinear read of one level.
@@ -100,10 +101,10 @@ TexelPlan::Read plan_read(const MipLevel& level, int level_index, const TextureR
   return read;
 }
 
-inline __m128 read_level(const MipLevel& level, const TexelPlan::Read& read, bool srgb) {
+inline Lanes4 read_level(const MipLevel& level, const TexelPlan::Read& read, bool srgb) {
   if (read.nearest) return fetch(level, read.texels[0], srgb);
-  const __m128 top = mix(fetch(level, read.texels[0], srgb), fetch(level, read.texels[1], srgb), read.tx);
-  const __m128 bottom = mix(fetch(level, read.texels[2], srgb), fetch(level, read.texels[3], srgb), read.tx);
+  const Lanes4 top = mix(fetch(level, read.texels[0], srgb), fetch(level, read.texels[1], srgb), read.tx);
+  const Lanes4 bottom = mix(fetch(level, read.texels[2], srgb), fetch(level, read.texels[3], srgb), read.tx);
   return mix(top, bottom, read.ty);
 }
 
@@ -127,16 +128,14 @@ TexelPlan::Probe plan_probe(const MipPyramid& pyramid, const TextureRef& ref, gl
   return probe;
 }
 
-inline __m128 read_probe(const MipPyramid& pyramid, const TexelPlan::Probe& probe, bool srgb) {
-  const __m128 sharp = read_level(pyramid.level(probe.sharp.level), probe.sharp, srgb);
+inline Lanes4 read_probe(const MipPyramid& pyramid, const TexelPlan::Probe& probe, bool srgb) {
+  const Lanes4 sharp = read_level(pyramid.level(probe.sharp.level), probe.sharp, srgb);
   if (probe.blend <= 0.0f) return sharp;
   return mix(sharp, read_level(pyramid.level(probe.coarse.level), probe.coarse, srgb), probe.blend);
 }
 
-glm::vec4 to_vec4(__m128 v) {
-  glm::vec4 result;
-  _mm_storeu_ps(&result.x, v);
-  return result;
+glm::vec4 to_vec4(Lanes4 v) {
+  return {v[0], v[1], v[2], v[3]};
 }
 
 bool same_transform(const std::optional<UvTransform>& a, const std::optional<UvTransform>& b) {
@@ -215,9 +214,9 @@ glm::vec4 TextureSet::read(const TextureRef& ref, const TexelPlan& plan, bool sr
   const MipPyramid& pyramid = this->pyramid(ref, srgb);
   if (plan.probes == 1) return to_vec4(read_probe(pyramid, plan.probe[0], srgb));
   const float inverse = 1.0f / static_cast<float>(plan.probes);
-  __m128 sum = _mm_setzero_ps();
-  for (int i = 0; i < plan.probes; ++i) sum = _mm_add_ps(sum, read_probe(pyramid, plan.probe[static_cast<std::size_t>(i)], srgb));
-  return to_vec4(_mm_mul_ps(sum, _mm_set1_ps(inverse)));
+  Lanes4 sum{};
+  for (int i = 0; i < plan.probes; ++i) sum += read_probe(pyramid, plan.probe[static_cast<std::size_t>(i)], srgb);
+  return to_vec4(sum * inverse);
 }
 
 glm::vec4 TextureSet::sample(const TextureRef& ref, glm::vec2 uv, const UvFootprint& footprint, bool srgb) const {
