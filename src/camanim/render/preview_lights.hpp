@@ -1,5 +1,6 @@
-// The preview's punctual lights at one surface group: the strong ones (by their
-// unshadowed light) get a shadow ray each and the weak rest share one.
+// The preview's punctual lights at one surface group: every light is ranked by a
+// cheap bound of the light it brings (no BSDF evaluation), the strong ones get a
+// shadow ray each and the weak rest share one, evaluated exactly.
 // Internal to the render module.
 #pragma once
 
@@ -20,8 +21,10 @@ using MemberBsdf = std::pair<Frame, ShadingBsdf>;
 
 // What the punctual lights need of one group (its mean material, lit at its first hit).
 struct LitGroup {
-  const ShadingBsdf* bsdf = nullptr;  // the group's mean material seen along its mean view
-  const Frame* frame = nullptr;       // its mean shading normal's frame
+  const GltfBsdf* material = nullptr;  // the group's mean material
+  const ShadingBsdf* bsdf = nullptr;   // it, seen along the group's mean view `wo`
+  const Frame* frame = nullptr;        // its mean shading normal's frame
+  glm::vec3 wo{0.0f};                  // the view, in that frame
   glm::vec3 position{0.0f}, geometric_normal{0.0f};
   glm::vec3 origin{0.0f};              // shadow rays start here (offset off the surface)
   std::span<const MemberBsdf> member_bsdfs;  // glossy groups of several samples: each member's own BSDF, else empty
@@ -33,11 +36,22 @@ struct LitGroup {
   glm::vec3 demodulate{1.0f};
 };
 
+// A punctual light as the ranking reads it.
+struct RankedLight {
+  glm::vec3 position{0.0f};
+  glm::vec3 direction{0.0f};  // directional lights: towards the light
+  float luminance = 0.0f;     // of color * intensity
+  bool directional = false;
+};
+
 // Reused between groups.
 struct PunctualScratch {
-  std::vector<LightSample> towards;
-  std::vector<glm::vec3> unshadowed;
+  std::vector<RankedLight> ranked;  // rank_punctual_lights()
+  std::vector<float> bounds;
 };
+
+// Fills scratch.ranked from the scene's punctual lights (once per block).
+void rank_punctual_lights(const LightSet& lights, PunctualScratch& scratch);
 
 // Queues the group's punctual-light shadow rays on `shadow` (Target::fixed, or
 // Target::principal_sampled for the filtered weak light). `own` is the group's

@@ -248,6 +248,7 @@ void shade_preview_block(const PixelKernel& kernel, int x0, int y0, PreviewImage
   occlusion.clear();
   const float reach = occlusion_reach(scene, settings);
   std::vector<MemberBsdf>& member_bsdfs = scratch.member_bsdfs;
+  rank_punctual_lights(lights, scratch.punctual);
   for (std::size_t group_number = 0; group_number < groups.size(); ++group_number) {
     const Group& group = groups[group_number];
     const int group_index = static_cast<int>(group_number);
@@ -268,7 +269,8 @@ void shade_preview_block(const PixelKernel& kernel, int x0, int y0, PreviewImage
     const glm::vec3 point = offset_origin(surface.position, surface.geometric_normal);
     const glm::vec3 wo = frame.to_local(-direction);
     const float clearcoat = group.clearcoat * inverse, clearcoat_roughness = group.clearcoat_roughness * inverse;
-    const ShadingBsdf bsdf(GltfBsdf{base_color, metallic, roughness, clearcoat, clearcoat_roughness}, wo);
+    const GltfBsdf material{base_color, metallic, roughness, clearcoat, clearcoat_roughness};
+    const ShadingBsdf bsdf(material, wo);
     // The sky's cosine-weighted mean and, on glossy surfaces, the mirrored sky
     // (no occlusion of the reflection: a preview approximation).
     const glm::vec3 diffuse = base_color * (1.0f - metallic);
@@ -353,8 +355,10 @@ void shade_preview_block(const PixelKernel& kernel, int x0, int y0, PreviewImage
                                                          own_frame.to_local(-samples[index].direction)));
       }
     LitGroup lit;
+    lit.material = &material;
     lit.bsdf = &bsdf;
     lit.frame = &frame;
+    lit.wo = wo;
     lit.position = surface.position;
     lit.geometric_normal = surface.geometric_normal;
     lit.origin = point;
