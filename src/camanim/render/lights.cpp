@@ -195,17 +195,23 @@ LightSample LightSet::sample_emissive(const glm::vec3& point, float u_select, gl
   return sample_on(emissive_[index], pmf, point, u_point);
 }
 
-LightSample LightSet::sample_emissive_near(const glm::vec3& point, float u_select, glm::vec2 u_point) const {
-  if (emitters_.size() > kMaxNearEmitters) return sample_emissive(point, u_select, u_point);
-  std::array<float, kMaxNearEmitters> weights{};
-  float total = 0.0f;
+LightSet::NearEmitters LightSet::near_emitters(const glm::vec3& lower, const glm::vec3& upper) const {
+  NearEmitters near;
+  if (emitters_.size() > kMaxNearEmitters) return near;
   for (std::size_t e = 0; e < emitters_.size(); ++e) {
     const Emitter& emitter = emitters_[e];
-    // The distance to its bounding box: a long strip close by is close, whatever its centre's distance.
-    const glm::vec3 offset = glm::max(glm::max(emitter.lower - point, point - emitter.upper), glm::vec3(0.0f));
-    weights[e] = emitter.power / std::max(glm::dot(offset, offset), emitter.radius2 * 1e-2f + 1e-8f);
-    total += weights[e];
+    // The gap between the boxes: a long strip close by is close, whatever its centre's distance.
+    const glm::vec3 offset = glm::max(glm::max(emitter.lower - upper, lower - emitter.upper), glm::vec3(0.0f));
+    near.weights[e] = emitter.power / std::max(glm::dot(offset, offset), emitter.radius2 * 1e-2f + 1e-8f);
+    near.total += near.weights[e];
   }
+  return near;
+}
+
+LightSample LightSet::sample_emissive_near(const NearEmitters& near, const glm::vec3& point, float u_select, glm::vec2 u_point) const {
+  if (emitters_.size() > kMaxNearEmitters) return sample_emissive(point, u_select, u_point);
+  const std::array<float, kMaxNearEmitters>& weights = near.weights;
+  const float total = near.total;
   if (!(total > 0.0f)) return {};
   float target = u_select * total;
   std::size_t chosen = 0;

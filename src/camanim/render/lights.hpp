@@ -5,6 +5,7 @@
 // there are many) and the lights kept apart, weighed by their exact contribution.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -62,14 +63,21 @@ class LightSet {
   LightSample sample_punctual(const PunctualLight& light, const glm::vec3& point) const;
   // One emissive triangle chosen by power, a uniform point on it.
   LightSample sample_emissive(const glm::vec3& point, float u_select, glm::vec2 u_point) const;
-  // One emissive triangle for a receiver at `point`: an emitter (a primitive's
-  // emissive triangles) chosen by its power over its squared distance (to its
-  // bounding box), then one of
-  // its triangles by power, a uniform point on it. Unbiased, and a nearby small
-  // emitter is no longer a rare, huge sample (the preview's fireflies). With more
-  // than kMaxNearEmitters emitters it is sample_emissive().
+  // One emissive triangle for receivers in a box (the preview's 4 x 4 pixel
+  // blocks): an emitter (a primitive's emissive triangles) chosen by its power
+  // over its squared distance, bounding box to bounding box, then one of its
+  // triangles by power, a uniform point on it. Unbiased, and a nearby small
+  // emitter is no longer a rare, huge sample (the preview's fireflies). The
+  // emitters' weights are computed once per box (near_emitters) and shared by its
+  // receivers. With more than kMaxNearEmitters emitters it is sample_emissive().
   static constexpr std::size_t kMaxNearEmitters = 64;
-  LightSample sample_emissive_near(const glm::vec3& point, float u_select, glm::vec2 u_point) const;
+  struct NearEmitters {
+    std::array<float, kMaxNearEmitters> weights{};
+    float total = 0.0f;
+  };
+  NearEmitters near_emitters(const glm::vec3& lower, const glm::vec3& upper) const;
+  // `point` lies in the box `near` was computed for.
+  LightSample sample_emissive_near(const NearEmitters& near, const glm::vec3& point, float u_select, glm::vec2 u_point) const;
   // Solid-angle density of sample_light() at a receiver (point, normal) for the
   // direction to a hit on triangle `triangle` of (instance, primitive); 0 when it is not an emitter.
   float emissive_pdf(const HitTarget& target, std::uint32_t triangle, const glm::vec3& point, const glm::vec3& normal,

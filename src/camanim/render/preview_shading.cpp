@@ -249,6 +249,17 @@ void shade_preview_block(const PixelKernel& kernel, int x0, int y0, PreviewImage
   const float reach = occlusion_reach(scene, settings);
   std::vector<MemberBsdf>& member_bsdfs = scratch.member_bsdfs;
   rank_punctual_lights(lights, scratch.punctual);
+  // The emitters' weights, once for the box around the block's groups.
+  LightSet::NearEmitters near;
+  if (lights.has_emissive() && !groups.empty()) {
+    glm::vec3 lower(kInfinity), upper(-kInfinity);
+    for (const Group& group : groups) {
+      const glm::vec3& position = samples[static_cast<std::size_t>(group.lane * spp + group.head)].surface.position;
+      lower = glm::min(lower, position);
+      upper = glm::max(upper, position);
+    }
+    near = lights.near_emitters(lower, upper);
+  }
   for (std::size_t group_number = 0; group_number < groups.size(); ++group_number) {
     const Group& group = groups[group_number];
     const int group_index = static_cast<int>(group_number);
@@ -330,7 +341,7 @@ void shade_preview_block(const PixelKernel& kernel, int x0, int y0, PreviewImage
     }
     if (trace_light && lights.has_emissive()) {
       const float u_select = rng.get_1d(Slot::emitter_select);
-      const LightSample sample = lights.sample_emissive_near(surface.position, u_select, rng.get_2d(Slot::emitter_point));
+      const LightSample sample = lights.sample_emissive_near(near, surface.position, u_select, rng.get_2d(Slot::emitter_point));
       if (sample.pdf > 0.0f && glm::dot(sample.direction, surface.geometric_normal) > 0.0f) {
         const glm::vec3 f = bsdf.evaluate(frame.to_local(sample.direction)).f_cos;
         if (max_component(f) > 0.0f) {

@@ -119,10 +119,10 @@ int adaptive_min_spp(const RenderSettings& settings);
 // The lighting as one line of "key=value" text: equal text, equal lights.
 std::string describe_lighting(const LightingSettings& lighting);
 
-// The day the renderer's pixels last changed on purpose (".1": the first change that day). Frame fingerprints
+// The day the renderer's pixels last changed on purpose (".2": the second change that day). Frame fingerprints
 // carry it, so `--skip-existing` re-renders frames an older renderer made; bump it
 // in the commit that rewrites the regression references.
-inline constexpr const char* kPixelRevision = "2026-12-24.1";
+inline constexpr const char* kPixelRevision = "2026-12-24.2";
 
 // The settings that change the pixels of `settings.integrator`, as one line of
 // "key=value" text (part of every frame's fingerprint and header): options an
