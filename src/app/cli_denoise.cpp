@@ -51,6 +51,10 @@ void add_denoise_command(CLI::App& app, CommandAction& action) {
                       "NFOR: beyond the 7 x 7 core the window takes every S-th row and column (1 = the full window)")
       ->check(CLI::Range(1, 8))
       ->capture_default_str();
+  command->add_option("--nfor-fit-stride", settings.nfor.fit_stride,
+                      "NFOR: fit every S-th pixel's window and average the overlapping fits (0 = a fit per pixel, its own only)")
+      ->check(CLI::Range(0, 4))
+      ->capture_default_str();
   command->add_option("--nfor-passes", o->nfor_passes,
                       "NFOR: 2 refits with weights from the first pass's output (the default), 1 does not")
       ->check(CLI::Range(1, 2))

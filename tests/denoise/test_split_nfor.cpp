@@ -146,6 +146,29 @@ TEST_CASE("denoise: NFOR's per-pixel bandwidth choice lowers the error of one ba
   CHECK(both < 0.12 * before);
 }
 
+TEST_CASE("denoise: NFOR's fits on a sparse grid, averaged where their windows overlap, keep the error of a fit per pixel", "[unit][denoise]") {
+  // 45 x 29: the grid, the tiles and the bands of the scatter do not divide the frame.
+  const FeatureFrame truth = synthetic_frame(45, 29, {0, 0, 0}, true, 0.0f, 5);
+  const HalfSignal noisy = noisy_halves(truth, 0.2f, 100);
+  NforSettings every_pixel;
+  every_pixel.fit_stride = 0;
+  NforSettings sparse;  // the default: every other pixel
+  REQUIRE(sparse.fit_stride == 2);
+  NforSettings sparser = sparse;
+  sparser.fit_stride = 3;
+  const double before = mean_squared_error(noisy.mean(), truth.irradiance);
+  const double own = mean_squared_error(filter_nfor(truth, noisy, every_pixel), truth.irradiance);
+  const double two = mean_squared_error(filter_nfor(truth, noisy, sparse), truth.irradiance);
+  const double three = mean_squared_error(filter_nfor(truth, noisy, sparser), truth.irradiance);
+  INFO("raw " << before << ", a fit per pixel " << own << ", every 2nd " << two << ", every 3rd " << three);
+  CHECK(two < 1.15 * own);
+  CHECK(three < 1.3 * own);
+  CHECK(two < 0.15 * before);
+  const testing::EdgeError edge = testing::depth_edge_error(truth, filter_nfor(truth, noisy, sparse));
+  REQUIRE(edge.pixels > 30);
+  CHECK(edge.mean < 0.08);
+}
+
 TEST_CASE("denoise: several signals accumulated at once, each neighbour reprojected once, equal one call each", "[unit][denoise]") {
   const FeatureFrame centre = synthetic_frame(40, 24, {0, 0, 0}, true, 0.0f, 2);
   const FeatureFrame other = synthetic_frame(40, 24, {0.05, 0, 0}, true, 0.0f, 3);

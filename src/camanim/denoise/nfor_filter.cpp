@@ -79,9 +79,16 @@ Factorised factorise(const NormalMatrix& system) {
   return result;
 }
 
-// The constant term of the fit, or the weighted mean when the system is singular.
-glm::vec3 constant_term(const Factorised& factor, const NormalRight& system) {
-  if (factor.singular) return factor.total > 0.0 ? system.at(0) / static_cast<float>(factor.total) : glm::vec3(0.0f);
+// The fit's coefficients beta (the colour is beta . x), or the weighted mean as
+// beta_0 (the others 0) when the system is singular.
+using Coefficients = std::array<glm::vec3, kDims>;
+
+Coefficients solve(const Factorised& factor, const NormalRight& system) {
+  Coefficients result{};
+  if (factor.singular) {
+    if (factor.total > 0.0) result[0] = system.at(0) / static_cast<float>(factor.total);
+    return result;
+  }
   const auto& l = factor.l;
   glm::dvec3 z[kDims];
   for (std::size_t i = 0; i < kDims; ++i) {  // L z = b
@@ -95,7 +102,8 @@ glm::vec3 constant_term(const Factorised& factor, const NormalRight& system) {
     for (std::size_t k = i + 1; k < kDims; ++k) sum -= l[k][i] * beta[k];
     beta[i] = sum / l[i][i];
   }
-  return glm::vec3(beta[0]);
+  for (std::size_t i = 0; i < kDims; ++i) result[i] = glm::vec3(beta[i]);
+  return result;
 }
 
 // What steers the weights of one fit: a colour per pixel and the variance of its luminance.
@@ -167,6 +175,33 @@ std::vector<Tap> window_taps(const NforSettings& settings) {
   return taps;
 }
 
+// A guide as planes (one per colour channel, and the variance), so that the
+// patch terms of a row are computed four lanes at a time (SSE2): the same
+// operations in the same order as patch_term(), lane by lane, so the same bits.
+struct GuidePlanes {
+  std::vector<float> x, y, z, v;
+
+  explicit GuidePlanes(const Guide& guide) {
+    const std::size_t n = guide.value->size();
+    x.resize(n), y.resize(n), z.resize(n), v = *guide.variance;
+    for (std::size_t p = 0; p < n; ++p) {
+      x[p] = (*guide.value)[p].x, y[p] = (*guide.value)[p].y, z[p] = (*guide.value)[p].z;
+    }
+  }
+
+  // patch_term(s, s + shift) for `count` consecutive pixels s from `first`.
+  void terms(std::size_t first, std::ptrdiff_t shift, std::size_t count, float* out) const {
+    const float *px = x.data() + first, *py = y.data() + first, *pz = z.data() + first, *pv = v.data() + first;
+    const float *qx = px + shift, *qy = py + shift, *qz = pz + shift, *qv = pv + shift;
+    for (std::size_t i = 0; i < count; ++i) {
+      const float dx = px[i] - qx[i], dy = py[i] - qy[i], dz = pz[i] - qz[i];
+      const float vp = pv[i], vq = qv[i];
+      const float smaller = vq < vp ? vq : vp;  // std::min(vp, vq)
+      out[i] = ((dx * dx + dy * dy) + dz * dz - 3.0f * (vp + smaller)) / (1e-10f + vp + vq);
+    }
+  }
+};
+
 // A tile of pixels and, per guide and tap, the patch terms of every pixel s of
 // the tile grown by the patch radius: term(s, s + tap). The patch distance of a
 // pixel whose patches lie inside the image is the sum of nine of them, in the
@@ -177,27 +212,24 @@ struct TileDistances {
   int f = 1, span = 0, rows = 0;       // the grown tile's width and height
   std::vector<float> terms;            // [guide][tap][row][column]
 
-  void compute(const FeatureFrame& frame, const std::array<Guide, 2>& guides, int guide_count, const std::vector<Tap>& taps) {
+  void compute(const FeatureFrame& frame, const std::array<GuidePlanes, 2>& guides, int guide_count,
+               const std::vector<Tap>& taps) {
     span = x1 - x0 + 2 * f;
     rows = y1 - y0 + 2 * f;
     const std::size_t plane = static_cast<std::size_t>(span * rows);
     terms.resize(plane * taps.size() * static_cast<std::size_t>(guide_count));
     for (int g = 0; g < guide_count; ++g) {
-      const std::vector<glm::vec3>& u = *guides[static_cast<std::size_t>(g)].value;
-      const std::vector<float>& v = *guides[static_cast<std::size_t>(g)].variance;
+      const GuidePlanes& guide = guides[static_cast<std::size_t>(g)];
       for (std::size_t t = 0; t < taps.size(); ++t) {
         float* out = terms.data() + (static_cast<std::size_t>(g) * taps.size() + t) * plane;
         // Only pairs with both pixels in the image; the others are never read.
         const int sy0 = std::max({y0 - f, 0, -taps[t].dy}), sy1 = std::min({y1 + f, frame.height, frame.height - taps[t].dy});
         const int sx0 = std::max({x0 - f, 0, -taps[t].dx}), sx1 = std::min({x1 + f, frame.width, frame.width - taps[t].dx});
-        const int shift = taps[t].dy * frame.width + taps[t].dx;
+        const std::ptrdiff_t shift = taps[t].dy * frame.width + taps[t].dx;
         for (int sy = sy0; sy < sy1; ++sy) {
-          float* row = out + static_cast<std::size_t>((sy - (y0 - f)) * span);
-          for (int sx = sx0; sx < sx1; ++sx) {
-            const auto s = static_cast<std::size_t>(sy * frame.width + sx);
-            const auto q = static_cast<std::size_t>(static_cast<int>(s) + shift);
-            row[sx - (x0 - f)] = patch_term(u[s], u[q], v[s], v[q]);
-          }
+          const std::size_t first = static_cast<std::size_t>(sy * frame.width + sx0);
+          guide.terms(first, shift, static_cast<std::size_t>(sx1 - sx0),
+                      out + static_cast<std::size_t>((sy - (y0 - f)) * span + (sx0 - (x0 - f))));
         }
       }
     }
@@ -231,13 +263,41 @@ struct GatheredTaps {
   std::vector<std::array<Float4, kChunks>> features;
   std::array<std::vector<float>, kMaxSystems> weights;
   std::array<std::vector<Float4>, 2> values;
+  std::vector<std::size_t> pixel;  // q
+  std::vector<bool> reconstructed;  // q lies in the part of the window the fit reconstructs
 
   void reserve(std::size_t taps) {
     features.resize(taps);
     for (std::vector<float>& w : weights) w.resize(taps);
     for (std::vector<Float4>& v : values) v.resize(taps);
+    pixel.resize(taps);
+    reconstructed.resize(taps);
   }
 };
+
+// Per candidate and half, the sums of the reconstructions a pixel received from
+// the fits whose windows hold it: lanes 0-2 the weighted colour, lane 3 the weight.
+struct PixelSums {
+  std::array<std::array<Float4, kMaxCandidates>, 2> halves{};  // [half][candidate]
+};
+
+// Adds the fit `beta` of a window, evaluated at its reconstructed taps, to their
+// pixels' sums, each weighted by its regression weight. Skipped when not finite.
+void scatter_fit(const GatheredTaps& gathered, const Coefficients& beta, const float* weight,
+                 std::size_t half, std::size_t candidate, std::vector<PixelSums>& sums) {
+  for (const glm::vec3& b : beta)
+    if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.z)) return;
+  std::array<Float4, kDims> lanes;
+  for (std::size_t i = 0; i < kDims; ++i) lanes[i] = Float4{beta[i].x, beta[i].y, beta[i].z, 0.0f};
+  lanes[0][3] = 1.0f;  // x_0 = 1: lane 3 sums the weights
+  for (std::size_t t = 0; t < gathered.count; ++t) {
+    if (!gathered.reconstructed[t] || weight[t] == 0.0f) continue;
+    const std::array<Float4, kChunks>& x = gathered.features[t];
+    Float4 value = lanes[0];
+    for (std::size_t i = 1; i < kDims; ++i) value += x[i / 4][i % 4] * lanes[i];
+    sums[gathered.pixel[t]].halves[half][candidate] += weight[t] * value;
+  }
+}
 
 // Row i of the normal matrix of the system with weights `weight`, from chunk
 // First on (the upper triangle), and its right-hand sides for `Halves` halves
@@ -276,10 +336,14 @@ void accumulate_system(const GatheredTaps& gathered, std::size_t system, std::si
 
 // The fits at (x, y) of both halves of `signal`, half a weighted by guides[0] and
 // half b by guides[1] (the same guide when `shared`: then both halves share the
-// normal matrix and its factorisation), for every candidate bandwidth.
+// normal matrix and its factorisation), for every candidate bandwidth: returns
+// their values at (x, y) and, with `sums`, adds their reconstructions of the
+// pixels within `reach` to those pixels' sums. The patch distances come from
+// `tile` where it holds them (it may be null).
 PixelFits fit_pixel(const FeatureFrame& frame, const HalfSignal& signal, const std::array<Guide, 2>& guides, bool shared,
-                    const Candidates& candidates, const std::vector<Tap>& taps, const TileDistances& tile,
-                    GatheredTaps& gathered, int x, int y, const NforSettings& settings) {
+                    const Candidates& candidates, const std::vector<Tap>& taps, const TileDistances* tile,
+                    GatheredTaps& gathered, int x, int y, const NforSettings& settings, int reach,
+                    std::vector<PixelSums>* sums) {
   const int width = frame.width, height = frame.height;
   const int r = settings.radius, f = settings.patch_radius;
   const auto p = static_cast<std::size_t>(y * width + x);
@@ -288,7 +352,7 @@ PixelFits fit_pixel(const FeatureFrame& frame, const HalfSignal& signal, const s
   const std::size_t count = static_cast<std::size_t>(candidates.count);
   // System half * count + c: the fit of `half` (both halves when shared) at candidate c.
   const std::size_t weighted_halves = shared ? 1 : 2;
-  const bool p_inside = x >= f && y >= f && x < width - f && y < height - f;
+  const bool p_inside = tile != nullptr && x >= f && y >= f && x < width - f && y < height - f;
   gathered.count = 0;
   for (std::size_t t = 0; t < taps.size(); ++t) {
     const int qx = x + taps[t].dx, qy = y + taps[t].dy;
@@ -299,13 +363,15 @@ PixelFits fit_pixel(const FeatureFrame& frame, const HalfSignal& signal, const s
     if (q != p) {
       const bool from_tile = p_inside && qx >= f && qy >= f && qx < width - f && qy < height - f;
       const auto measure = [&](std::size_t g) {
-        return from_tile ? tile.distance(g, t, taps.size(), x, y) : patch_distance(frame, guides[g], x, y, qx, qy, f);
+        return from_tile ? tile->distance(g, t, taps.size(), x, y) : patch_distance(frame, guides[g], x, y, qx, qy, f);
       };
       distance[0] = measure(0);
       distance[1] = shared ? distance[0] : measure(1);
       if (std::min(distance[0], distance[1]) * candidates.smallest_inverse_k2 > kMaxDistance) continue;
     }
     const std::size_t g = gathered.count++;
+    gathered.pixel[g] = q;
+    gathered.reconstructed[g] = std::max(std::abs(taps[t].dx), std::abs(taps[t].dy)) <= reach;
     std::array<Float4, kChunks>& features = gathered.features[g];
     features = {};
     features[0][0] = 1.0f;
@@ -340,13 +406,22 @@ PixelFits fit_pixel(const FeatureFrame& frame, const HalfSignal& signal, const s
     else
       accumulate_system<1>(gathered, c, 0, matrix_a, rights);
     const Factorised factor_a = factorise(matrix_a);
-    fits.a[c] = clean(constant_term(factor_a, rights[0]), signal.a[p]);
+    const Coefficients beta_a = solve(factor_a, rights[0]);
+    Coefficients beta_b;
+    std::size_t system_b = c;
     if (shared) {
-      fits.b[c] = clean(constant_term(factor_a, rights[1]), signal.b[p]);
+      beta_b = solve(factor_a, rights[1]);
     } else {
+      system_b = count + c;
       NormalMatrix matrix_b;
-      accumulate_system<1>(gathered, count + c, 1, matrix_b, rights);
-      fits.b[c] = clean(constant_term(factorise(matrix_b), rights[1]), signal.b[p]);
+      accumulate_system<1>(gathered, system_b, 1, matrix_b, rights);
+      beta_b = solve(factorise(matrix_b), rights[1]);
+    }
+    fits.a[c] = clean(beta_a[0], signal.a[p]);
+    fits.b[c] = clean(beta_b[0], signal.b[p]);
+    if (sums) {
+      scatter_fit(gathered, beta_a, gathered.weights[c].data(), 0, c, *sums);
+      scatter_fit(gathered, beta_b, gathered.weights[system_b].data(), 1, c, *sums);
     }
   }
   return fits;
@@ -384,28 +459,77 @@ HalfSignal filter_pass(const FeatureFrame& frame, const HalfSignal& signal, cons
   std::vector<PixelFits> fits(pixels);
   const std::vector<Tap> taps = window_taps(settings);
   const int tiles_x = (frame.width + kTileWidth - 1) / kTileWidth, tiles_y = (frame.height + kTileHeight - 1) / kTileHeight;
+  const std::array<GuidePlanes, 2> planes{GuidePlanes(guides[0]), GuidePlanes(shared ? guides[0] : guides[1])};
+  // Collaborative: fits on a grid, each reconstructing the pixels within `reach`.
+  const bool collaborative = settings.fit_stride > 0;
+  const int grid = std::max(1, settings.fit_stride);
+  const int reach = collaborative ? std::min(settings.dense_radius, settings.radius) : 0;
+  std::vector<PixelSums> sums(collaborative ? pixels : 0);
+  // Bands of whole tile rows at least 2 reach high: the bands of one phase (every
+  // other band) never write the same pixel, so each pixel's sums are added in the
+  // same order (phase, band, tile, pixel) whatever the threads.
+  const int band_tiles = std::max(1, (2 * reach + kTileHeight - 1) / kTileHeight);
+  const int bands = (tiles_y + band_tiles - 1) / band_tiles;
   struct Scratch {
     TileDistances tile;
     GatheredTaps gathered;
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
-  tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const tbb::blocked_range<int>& range) {
+  const auto fit_band = [&](int band) {
     Scratch& local = scratch.local();
     TileDistances& tile = local.tile;
     local.gathered.reserve(taps.size());
-    for (int index = range.begin(); index != range.end(); ++index) {
-      tile.x0 = (index % tiles_x) * kTileWidth;
-      tile.y0 = (index / tiles_x) * kTileHeight;
-      tile.x1 = std::min(frame.width, tile.x0 + kTileWidth);
-      tile.y1 = std::min(frame.height, tile.y0 + kTileHeight);
-      tile.f = settings.patch_radius;
-      tile.compute(frame, guides, shared ? 1 : 2, taps);
-      for (int y = tile.y0; y < tile.y1; ++y)
-        for (int x = tile.x0; x < tile.x1; ++x)
-          fits[static_cast<std::size_t>(y * frame.width + x)] =
-              fit_pixel(frame, signal, guides, shared, candidates, taps, tile, local.gathered, x, y, settings);
+    for (int tile_y = band * band_tiles; tile_y < std::min(tiles_y, (band + 1) * band_tiles); ++tile_y)
+      for (int tile_x = 0; tile_x < tiles_x; ++tile_x) {
+        tile.x0 = tile_x * kTileWidth;
+        tile.y0 = tile_y * kTileHeight;
+        tile.x1 = std::min(frame.width, tile.x0 + kTileWidth);
+        tile.y1 = std::min(frame.height, tile.y0 + kTileHeight);
+        tile.f = settings.patch_radius;
+        tile.compute(frame, planes, shared ? 1 : 2, taps);
+        for (int y = tile.y0; y < tile.y1; ++y)
+          for (int x = tile.x0; x < tile.x1; ++x)
+            if (x % grid == 0 && y % grid == 0)
+              fits[static_cast<std::size_t>(y * frame.width + x)] =
+                  fit_pixel(frame, signal, guides, shared, candidates, taps, &tile, local.gathered, x, y, settings, reach,
+                            collaborative ? &sums : nullptr);
+      }
+  };
+  for (int phase = 0; phase < 2; ++phase)
+    tbb::parallel_for(tbb::blocked_range<int>(0, (bands - phase + 1) / 2), [&](const tbb::blocked_range<int>& range) {
+      for (int i = range.begin(); i != range.end(); ++i) fit_band(2 * i + phase);
+    });
+  if (collaborative) {
+    // Each pixel: the weighted mean of its reconstructions; a pixel that received
+    // none (no fit centre near it found it similar) is fitted in its own window.
+    std::vector<std::size_t> unreached;
+    const std::size_t count = static_cast<std::size_t>(candidates.count);
+    for (std::size_t p = 0; p < pixels; ++p) {
+      bool reached = true;
+      for (std::size_t c = 0; c < count; ++c) reached = reached && sums[p].halves[0][c][3] > 0.0f && sums[p].halves[1][c][3] > 0.0f;
+      if (!reached) {
+        unreached.push_back(p);
+        continue;
+      }
+      const auto mean = [](const Float4& sum) {
+        return glm::max(glm::vec3(sum[0], sum[1], sum[2]) / sum[3], glm::vec3(0.0f));
+      };
+      for (std::size_t c = 0; c < count; ++c) {
+        fits[p].a[c] = mean(sums[p].halves[0][c]);
+        fits[p].b[c] = mean(sums[p].halves[1][c]);
+      }
     }
-  });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, unreached.size()), [&](const tbb::blocked_range<std::size_t>& range) {
+      Scratch& local = scratch.local();
+      local.gathered.reserve(taps.size());
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        const std::size_t p = unreached[i];
+        const int x = static_cast<int>(p % static_cast<std::size_t>(frame.width));
+        const int y = static_cast<int>(p / static_cast<std::size_t>(frame.width));
+        fits[p] = fit_pixel(frame, signal, guides, shared, candidates, taps, nullptr, local.gathered, x, y, settings, 0, nullptr);
+      }
+    });
+  }
   std::vector<std::vector<float>> errors;
   for (std::size_t c = 0; c < static_cast<std::size_t>(candidates.count) && candidates.count > 1; ++c) {
     std::vector<float> error(pixels);

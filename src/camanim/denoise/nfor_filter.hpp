@@ -57,6 +57,11 @@ struct NforSettings {
   float wide_bandwidth = 1.0f;  // k of the second candidate; 0 = one candidate only
   int selection_radius = 3;     // s: error estimates averaged over (2s+1)^2 pixels
   bool second_pass = true;      // refit with weights from the first pass's output
+  // NFOR's collaborative filtering, for cost: fits only at every fit_stride-th
+  // pixel in x and y, each reconstructing the pixels of its dense core, and each
+  // pixel the mean of the reconstructions it received, weighted by their
+  // regression weights. 0 = a fit at every pixel, each keeping only its own.
+  int fit_stride = 2;
 };
 
 // The cross-filtered mean of `signal`'s two halves, guided by `frame`'s features.
