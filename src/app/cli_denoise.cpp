@@ -55,6 +55,10 @@ void add_denoise_command(CLI::App& app, CommandAction& action) {
                       "NFOR: fit every S-th pixel's window and average the overlapping fits (0 = a fit per pixel, its own only)")
       ->check(CLI::Range(0, 4))
       ->capture_default_str();
+  command->add_option("--nfor-first-fit-stride", settings.nfor.first_fit_stride,
+                      "NFOR: the same for the first of two passes, which only makes the second's guide")
+      ->check(CLI::Range(0, 4))
+      ->capture_default_str();
   command->add_option("--nfor-passes", o->nfor_passes,
                       "NFOR: 2 refits with weights from the first pass's output (the default), 1 does not")
       ->check(CLI::Range(1, 2))

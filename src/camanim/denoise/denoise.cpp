@@ -18,6 +18,7 @@ std::string describe_denoise_settings(const DenoiseSettings& settings) {
         .add("nfor_patch", std::to_string(settings.nfor.patch_radius))
         .add("nfor_stride", std::to_string(settings.nfor.stride))
         .add("nfor_fit_stride", std::to_string(settings.nfor.fit_stride))
+        .add("nfor_first_fit_stride", std::to_string(settings.nfor.first_fit_stride))
         .add("nfor_bandwidth", format_double(settings.nfor.bandwidth))
         .add("nfor_wide_bandwidth", format_double(settings.nfor.wide_bandwidth))
         .add("nfor_selection_radius", std::to_string(settings.nfor.selection_radius))

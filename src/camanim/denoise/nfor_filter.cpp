@@ -456,7 +456,6 @@ HalfSignal filter_pass(const FeatureFrame& frame, const HalfSignal& signal, cons
                        const NforSettings& settings) {
   const Candidates candidates = candidates_of(settings);
   const std::size_t pixels = frame.pixels();
-  std::vector<PixelFits> fits(pixels);
   const std::vector<Tap> taps = window_taps(settings);
   const int tiles_x = (frame.width + kTileWidth - 1) / kTileWidth, tiles_y = (frame.height + kTileHeight - 1) / kTileHeight;
   const std::array<GuidePlanes, 2> planes{GuidePlanes(guides[0]), GuidePlanes(shared ? guides[0] : guides[1])};
@@ -464,7 +463,15 @@ HalfSignal filter_pass(const FeatureFrame& frame, const HalfSignal& signal, cons
   const bool collaborative = settings.fit_stride > 0;
   const int grid = std::max(1, settings.fit_stride);
   const int reach = collaborative ? std::min(settings.dense_radius, settings.radius) : 0;
-  std::vector<PixelSums> sums(collaborative ? pixels : 0);
+  // Collaborative, the sums of each pixel's reconstructions; then (and otherwise)
+  // its fits, with weight 1.
+  std::vector<PixelSums> sums(pixels);
+  const auto store = [&sums](std::size_t p, const PixelFits& fits) {
+    for (std::size_t c = 0; c < kMaxCandidates; ++c) {
+      sums[p].halves[0][c] = Float4{fits.a[c].x, fits.a[c].y, fits.a[c].z, 1.0f};
+      sums[p].halves[1][c] = Float4{fits.b[c].x, fits.b[c].y, fits.b[c].z, 1.0f};
+    }
+  };
   // Bands of whole tile rows at least 2 reach high: the bands of one phase (every
   // other band) never write the same pixel, so each pixel's sums are added in the
   // same order (phase, band, tile, pixel) whatever the threads.
@@ -489,10 +496,11 @@ HalfSignal filter_pass(const FeatureFrame& frame, const HalfSignal& signal, cons
         tile.compute(frame, planes, shared ? 1 : 2, taps);
         for (int y = tile.y0; y < tile.y1; ++y)
           for (int x = tile.x0; x < tile.x1; ++x)
-            if (x % grid == 0 && y % grid == 0)
-              fits[static_cast<std::size_t>(y * frame.width + x)] =
-                  fit_pixel(frame, signal, guides, shared, candidates, taps, &tile, local.gathered, x, y, settings, reach,
-                            collaborative ? &sums : nullptr);
+            if (x % grid == 0 && y % grid == 0) {
+              const PixelFits own = fit_pixel(frame, signal, guides, shared, candidates, taps, &tile, local.gathered, x, y,
+                                              settings, reach, collaborative ? &sums : nullptr);
+              if (!collaborative) store(static_cast<std::size_t>(y * frame.width + x), own);
+            }
       }
   };
   for (int phase = 0; phase < 2; ++phase)
@@ -511,13 +519,11 @@ HalfSignal filter_pass(const FeatureFrame& frame, const HalfSignal& signal, cons
         unreached.push_back(p);
         continue;
       }
-      const auto mean = [](const Float4& sum) {
-        return glm::max(glm::vec3(sum[0], sum[1], sum[2]) / sum[3], glm::vec3(0.0f));
-      };
-      for (std::size_t c = 0; c < count; ++c) {
-        fits[p].a[c] = mean(sums[p].halves[0][c]);
-        fits[p].b[c] = mean(sums[p].halves[1][c]);
-      }
+      for (std::array<Float4, kMaxCandidates>& half : sums[p].halves)
+        for (Float4& sum : half) {
+          const glm::vec3 mean = glm::max(glm::vec3(sum[0], sum[1], sum[2]) / sum[3], glm::vec3(0.0f));
+          sum = Float4{mean.x, mean.y, mean.z, 1.0f};
+        }
     }
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, unreached.size()), [&](const tbb::blocked_range<std::size_t>& range) {
       Scratch& local = scratch.local();
@@ -526,15 +532,19 @@ HalfSignal filter_pass(const FeatureFrame& frame, const HalfSignal& signal, cons
         const std::size_t p = unreached[i];
         const int x = static_cast<int>(p % static_cast<std::size_t>(frame.width));
         const int y = static_cast<int>(p / static_cast<std::size_t>(frame.width));
-        fits[p] = fit_pixel(frame, signal, guides, shared, candidates, taps, nullptr, local.gathered, x, y, settings, 0, nullptr);
+        store(p, fit_pixel(frame, signal, guides, shared, candidates, taps, nullptr, local.gathered, x, y, settings, 0, nullptr));
       }
     });
   }
+  const auto fit = [&sums](std::size_t p, std::size_t half, std::size_t c) {
+    const Float4& value = sums[p].halves[half][c];
+    return glm::vec3(value[0], value[1], value[2]);
+  };
   std::vector<std::vector<float>> errors;
   for (std::size_t c = 0; c < static_cast<std::size_t>(candidates.count) && candidates.count > 1; ++c) {
     std::vector<float> error(pixels);
     for (std::size_t p = 0; p < pixels; ++p) {
-      const float la = luminance(fits[p].a[c]), lb = luminance(fits[p].b[c]);
+      const float la = luminance(fit(p, 0, c)), lb = luminance(fit(p, 1, c));
       const float ya = luminance(signal.a[p]), yb = luminance(signal.b[p]);
       const float half_error = 0.5f * ((la - yb) * (la - yb) + (lb - ya) * (lb - ya)) - signal.variance[p];
       const float fit_variance = 0.5f * (la - lb) * (la - lb);
@@ -550,8 +560,8 @@ HalfSignal filter_pass(const FeatureFrame& frame, const HalfSignal& signal, cons
     std::size_t best = 0;
     for (std::size_t c = 1; c < errors.size(); ++c)
       if (errors[c][p] < errors[best][p]) best = c;
-    result.a[p] = fits[p].a[best];
-    result.b[p] = fits[p].b[best];
+    result.a[p] = fit(p, 0, best);
+    result.b[p] = fit(p, 1, best);
   }
   return result;
 }
@@ -566,6 +576,7 @@ std::vector<glm::vec3> filter_nfor(const FeatureFrame& frame, const HalfSignal& 
   // in the last pass (0.00833 against 0.00841 with it in both, at 86% of the cost).
   NforSettings narrow = settings;
   narrow.wide_bandwidth = 0.0f;
+  narrow.fit_stride = settings.first_fit_stride;
   const HalfSignal first = filter_pass(frame, signal, {from_b, from_a}, false, narrow);
   // Pass 2: both halves weighted by the first pass's output; the variance of
   // its luminance is a quarter of the squared difference of the filtered halves.

@@ -28,10 +28,12 @@
 // estimated from the two filtered halves; then the first pass takes only the
 // narrow bandwidth and the choice is made in the second.
 //
-// Departures from the paper, for cost: no feature prefiltering (camanim's depth
-// and normal come from the pixel-centre ray and the albedo from 16 samples, so
-// they are nearly noise free), and each pixel keeps only its own fit (not the
-// collaborative average of every window's fit).
+// Collaborative filtering, as in NFOR but sparse, for cost: fits are made only
+// at every fit_stride-th pixel, each fit reconstructs the pixels of its dense
+// core, and each pixel is the mean of the reconstructions it received, weighted
+// by their regression weights. Departure from the paper, for cost: no feature
+// prefiltering (camanim's depth and normal come from the pixel-centre ray and
+// the albedo from 16 samples, so they are nearly noise free).
 // Pixels without a surface are fitted only with each other. Deterministic: every
 // output pixel is a fixed function of its inputs, whatever the thread count.
 #pragma once
@@ -62,6 +64,8 @@ struct NforSettings {
   // pixel the mean of the reconstructions it received, weighted by their
   // regression weights. 0 = a fit at every pixel, each keeping only its own.
   int fit_stride = 2;
+  // The same for the first of two passes, which only makes the second pass's guide.
+  int first_fit_stride = 2;
 };
 
 // The cross-filtered mean of `signal`'s two halves, guided by `frame`'s features.
