@@ -152,8 +152,8 @@ TEST_CASE("denoise: NFOR's fits on a sparse grid, averaged where their windows o
   const HalfSignal noisy = noisy_halves(truth, 0.2f, 100);
   NforSettings every_pixel;
   every_pixel.fit_stride = 0;
-  NforSettings sparse;  // the default: every other pixel
-  REQUIRE(sparse.fit_stride == 2);
+  NforSettings sparse;  // every other pixel (--nfor-fit-stride 2)
+  sparse.fit_stride = 2;
   NforSettings sparser = sparse;
   sparser.fit_stride = 3;
   const double before = mean_squared_error(noisy.mean(), truth.irradiance);

@@ -63,9 +63,12 @@ struct NforSettings {
   // pixel in x and y, each reconstructing the pixels of its dense core, and each
   // pixel the mean of the reconstructions it received, weighted by their
   // regression weights. 0 = a fit at every pixel, each keeping only its own.
-  int fit_stride = 2;
-  // The same for the first of two passes, which only makes the second pass's guide.
-  int first_fit_stride = 2;
+  // The default fits every pixel and averages: lower error than each pixel's own
+  // fit, and with the sparse first pass below cheaper (docs/denoise.md).
+  int fit_stride = 1;
+  // The same for the first of two passes, which only makes the second pass's guide:
+  // every third pixel costs it no error.
+  int first_fit_stride = 3;
 };
 
 // The cross-filtered mean of `signal`'s two halves, guided by `frame`'s features.
