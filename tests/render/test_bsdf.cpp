@@ -45,8 +45,7 @@ glm::vec3 albedo_sampled(const GltfBsdf& bsdf, const glm::vec3& wo, int n = 2000
   Pcg32 rng(11, 5);
   glm::vec3 sum(0.0f);
   for (int i = 0; i < n; ++i) {
-    const float u = rng.next_float();
-    const GltfBsdf::Sample s = bsdf.sample(wo, u, rng.next_2d());
+    const GltfBsdf::Sample s = bsdf.sample(wo, rng.next_2d());
     if (s.pdf > 0.0f) sum += s.weight;
   }
   return sum / static_cast<float>(n);
@@ -106,8 +105,7 @@ TEST_CASE("bsdf: sampled directions follow pdf(), which integrates to one", "[un
       const int n = 400000;
       int valid = 0;
       for (int i = 0; i < n; ++i) {
-        const float u = rng.next_float();
-        const GltfBsdf::Sample s = bsdf.sample(wo, u, rng.next_2d());
+        const GltfBsdf::Sample s = bsdf.sample(wo, rng.next_2d());
         if (s.pdf > 0.0f) {
           sampled += s.weight;
           ++valid;
@@ -124,6 +122,48 @@ TEST_CASE("bsdf: sampled directions follow pdf(), which integrates to one", "[un
       if (metallic == 0.0f) REQUIRE(static_cast<double>(valid) / n > 0.9);
     }
   }
+}
+
+TEST_CASE("bsdf: one 2D point picks the lobe and, rescaled within the lobe's share, its direction", "[unit][bsdf]") {
+  // The diffuse lobe takes u.x in [p, 1) and samples the cosine-weighted hemisphere
+  // with ((u.x - p) / (1 - p), u.y): a pixel's stratified points stay stratified per lobe.
+  const GltfBsdf bsdf{glm::vec3(0.8f, 0.6f, 0.4f), 0.0f, 0.5f};
+  const glm::vec3 wo = direction_from_angle(0.7f);
+  const float p = bsdf.specular_probability(wo);
+  REQUIRE(p > 0.0f);
+  REQUIRE(p < 0.5f);
+  int diffuse = 0;
+  for (int i = 0; i < 32; ++i)
+    for (int j = 0; j < 32; ++j) {
+      const glm::vec2 u((static_cast<float>(i) + 0.5f) / 32.0f, (static_cast<float>(j) + 0.5f) / 32.0f);
+      if (u.x < p) continue;
+      const glm::vec3 expected = sample_cosine_hemisphere({(u.x - p) / (1.0f - p), u.y});
+      const glm::vec3 wi = bsdf.sample(wo, u).wi;
+      REQUIRE(wi.x == Approx(expected.x).margin(1e-5));
+      REQUIRE(wi.z == Approx(expected.z).margin(1e-5));
+      ++diffuse;
+    }
+  REQUIRE(diffuse > 500);
+  // So a 64 x 64 grid of points, each choosing its lobe, integrates the albedo to 0.2%.
+  glm::vec3 sum(0.0f);
+  for (int i = 0; i < 64; ++i)
+    for (int j = 0; j < 64; ++j) {
+      const GltfBsdf::Sample s = bsdf.sample(wo, {(static_cast<float>(i) + 0.5f) / 64.0f, (static_cast<float>(j) + 0.5f) / 64.0f});
+      if (s.pdf > 0.0f) sum += s.weight;
+    }
+  REQUIRE(sum.x / 4096.0f == Approx(albedo_uniform(bsdf, wo).x).epsilon(0.002));
+}
+
+TEST_CASE("bsdf: the lobe choice follows the lobes' albedos, also near grazing", "[unit][bsdf]") {
+  // A rough dielectric's specular lobe reflects far less than Schlick's F near grazing
+  // (much of it is shadowed or leaves below the horizon): the diffuse lobe keeps its share.
+  const GltfBsdf rough{glm::vec3(0.8f), 0.0f, 0.7f};
+  const glm::vec3 grazing = direction_from_angle(1.45f);
+  const float m = 1.0f - grazing.z, schlick = 0.04f + 0.96f * m * m * m * m * m;
+  REQUIRE(rough.specular_probability(grazing) < 0.5f * schlick / (schlick + 0.8f * (1.0f - schlick)));
+  REQUIRE(rough.specular_probability(direction_from_angle(0.0f)) == Approx(0.05f).margin(0.01));
+  const GltfBsdf metal{glm::vec3(0.9f), 1.0f, 0.3f};
+  REQUIRE(metal.specular_probability(grazing) == 1.0f);
 }
 
 TEST_CASE("sampling: filter offsets stay within the Blackman-Harris radius and are centred", "[unit][sampling]") {
@@ -156,9 +196,8 @@ TEST_CASE("bsdf: the per-point ShadingBsdf gives exactly GltfBsdf's values", "[u
     REQUIRE(evaluation.f_cos.x == Approx(bsdf.eval_cos(wo, wi).x).epsilon(1e-5).margin(1e-7));
     REQUIRE(evaluation.f_cos.z == Approx(bsdf.eval_cos(wo, wi).z).epsilon(1e-5).margin(1e-7));
     REQUIRE(evaluation.pdf == Approx(bsdf.pdf(wo, wi)).epsilon(1e-5).margin(1e-7));
-    const float u = rng.next_float();
-    const glm::vec2 u2 = rng.next_2d();
-    const GltfBsdf::Sample a = at_point.sample(u, u2), b = bsdf.sample(wo, u, u2);
+    const glm::vec2 u = rng.next_2d();
+    const GltfBsdf::Sample a = at_point.sample(u), b = bsdf.sample(wo, u);
     REQUIRE(a.wi == b.wi);
     REQUIRE(a.pdf == Approx(b.pdf).epsilon(1e-5).margin(1e-7));
   }
@@ -249,10 +288,9 @@ TEST_CASE("bsdf: clearcoat 0 gives exactly the uncoated BSDF", "[unit][bsdf]") {
     const glm::vec3 wi = sample_cosine_hemisphere(rng.next_2d());
     REQUIRE(uncoated.eval_cos(wo, wi) == plain.eval_cos(wo, wi));
     REQUIRE(uncoated.pdf(wo, wi) == plain.pdf(wo, wi));
-    const float u = rng.next_float();
-    const glm::vec2 u2 = rng.next_2d();
+    const glm::vec2 u = rng.next_2d();
     const ShadingBsdf a(uncoated, wo), b(plain, wo);
-    const GltfBsdf::Sample sa = a.sample(u, u2), sb = b.sample(u, u2);
+    const GltfBsdf::Sample sa = a.sample(u), sb = b.sample(u);
     REQUIRE(sa.wi == sb.wi);
     REQUIRE(sa.weight == sb.weight);
     REQUIRE(sa.pdf == sb.pdf);
@@ -289,8 +327,7 @@ TEST_CASE("bsdf: a clear coat creates no energy and its sampling matches its pdf
       const int n = 400000;
       int valid = 0, pdf_mismatches = 0;
       for (int i = 0; i < n; ++i) {
-        const float u = rng.next_float();
-        const GltfBsdf::Sample s = bsdf.sample(wo, u, rng.next_2d());
+        const GltfBsdf::Sample s = bsdf.sample(wo, rng.next_2d());
         if (s.pdf > 0.0f) {
           sampled += s.weight;
           ++valid;
@@ -329,9 +366,8 @@ TEST_CASE("bsdf: a smooth coat puts a sharp highlight over a rough base, Shading
     const ShadingBsdf::Evaluation evaluation = at_point.evaluate(i);
     REQUIRE(evaluation.f_cos.x == Approx(bsdf.eval_cos(o, i).x).epsilon(1e-5).margin(1e-7));
     REQUIRE(evaluation.pdf == Approx(bsdf.pdf(o, i)).epsilon(1e-5).margin(1e-7));
-    const float u = rng.next_float();
-    const glm::vec2 u2 = rng.next_2d();
-    REQUIRE(at_point.sample(u, u2).wi == bsdf.sample(o, u, u2).wi);
+    const glm::vec2 u = rng.next_2d();
+    REQUIRE(at_point.sample(u).wi == bsdf.sample(o, u).wi);
   }
 }
 
@@ -346,10 +382,9 @@ TEST_CASE("bsdf: a clear coat with its own (tilted) normal samples what it evalu
     const int n = 400000;
     int valid = 0, mismatches = 0;
     for (int i = 0; i < n; ++i) {
-      const float u = rng.next_float();
-      const glm::vec2 u2 = rng.next_2d();
-      const GltfBsdf::Sample s = bsdf.sample(wo, u, u2);
-      if (at_point.sample(u, u2).wi != s.wi) ++mismatches;
+      const glm::vec2 u = rng.next_2d();
+      const GltfBsdf::Sample s = bsdf.sample(wo, u);
+      if (at_point.sample(u).wi != s.wi) ++mismatches;
       if (s.pdf > 0.0f) {
         sampled += s.weight;
         ++valid;

@@ -86,6 +86,19 @@ const DielectricAlbedo& dielectric_albedo() {
   return table;
 }
 
+// Estimated albedos of the base's specular and diffuse lobes seen from wo (the lobe
+// choice's weights): the dielectric's specular from the tabulated E, not Schlick's F,
+// which near grazing overstates a rough lobe that loses much of its light below the
+// horizon (and so starved the diffuse lobe at silhouettes); the metal's by Schlick.
+struct BaseAlbedos {
+  float specular, diffuse;
+};
+BaseAlbedos base_albedos(const GltfBsdf& bsdf, float cos_o) {
+  const float dielectric = dielectric_albedo().albedo(bsdf.roughness, cos_o);
+  const float metal = luminance(schlick(bsdf.base_color, cos_o));
+  return {dielectric + (metal - dielectric) * bsdf.metallic, luminance(bsdf.base_color) * (1.0f - bsdf.metallic) * (1.0f - dielectric)};
+}
+
 // The coat lobe's D V (its Fresnel is the constant c F(n.v) of the layering).
 float coat_shape(float cos_h, float cos_o, float cos_i, float alpha) {
   return ggx_distribution(cos_h, alpha) * smith_visibility(cos_o, cos_i, alpha);
@@ -97,17 +110,26 @@ float coat_lobe_pdf(const glm::vec3& h, const glm::vec3& coat_normal, float cos_
   return g1_out * ggx_distribution(glm::dot(h, coat_normal), alpha) / (4.0f * cos_o);
 }
 
-// One direction from the coat, GGX specular or diffuse lobe: u_lobe below p_coat
-// picks the coat, the rest of its range is rescaled for the base's two lobes.
-glm::vec3 sample_layered_lobes(const glm::vec3& wo, float u_lobe, glm::vec2 u2, float p_coat, const glm::vec3& coat_normal,
-                               float coat_alpha, float p_specular, float alpha) {
-  if (u_lobe < p_coat) {
+// One direction from the coat, GGX specular or diffuse lobe. u.x picks the lobe (below
+// p_coat the coat, the rest of its range rescaled for the base's two lobes) and is then
+// rescaled to [0, 1) within the chosen lobe's share, so that one stratified 2D point
+// chooses both the lobe and the direction, and each lobe's directions over a pixel's
+// samples stay stratified (a separate lobe number would pick a random subset of them).
+glm::vec3 sample_layered_lobes(const glm::vec3& wo, glm::vec2 u, float p_coat, const glm::vec3& coat_normal, float coat_alpha,
+                               float p_specular, float alpha) {
+  const auto within = [](float value, float start, float share) { return std::min((value - start) / share, 0x1.fffffep-1f); };
+  if (u.x < p_coat) {
+    u.x = within(u.x, 0.0f, p_coat);
     const Frame coat_frame = Frame::from_normal(coat_normal);
-    return glm::reflect(-wo, coat_frame.to_world(sample_ggx_visible_normal(coat_frame.to_local(wo), coat_alpha, u2)));
+    return glm::reflect(-wo, coat_frame.to_world(sample_ggx_visible_normal(coat_frame.to_local(wo), coat_alpha, u)));
   }
-  if (p_coat > 0.0f) u_lobe = (u_lobe - p_coat) / (1.0f - p_coat);
-  if (u_lobe < p_specular) return glm::reflect(-wo, sample_ggx_visible_normal(wo, alpha, u2));
-  return sample_cosine_hemisphere(u2);
+  if (p_coat > 0.0f) u.x = within(u.x, p_coat, 1.0f - p_coat);
+  if (u.x < p_specular) {
+    u.x = within(u.x, 0.0f, p_specular);
+    return glm::reflect(-wo, sample_ggx_visible_normal(wo, alpha, u));
+  }
+  u.x = within(u.x, p_specular, 1.0f - p_specular);
+  return sample_cosine_hemisphere(u);
 }
 
 }  // namespace
@@ -161,9 +183,8 @@ float GltfBsdf::coat_probability(const glm::vec3& wo) const {
   // The coat's share against an estimate of the base's albedo under it.
   const float coat = coat_weight(wo);
   if (coat <= 0.0f) return 0.0f;
-  const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base_color, metallic);
-  const float specular = luminance(schlick(f0, wo.z));
-  const float base = (1.0f - coat) * (specular + luminance(base_color * (1.0f - metallic)) * (1.0f - specular));
+  const BaseAlbedos albedos = base_albedos(*this, wo.z);
+  const float base = (1.0f - coat) * (albedos.specular + albedos.diffuse);
   if (base <= 0.0f) return 1.0f;
   return std::clamp(coat / (coat + base), 0.05f, 0.95f);
 }
@@ -196,11 +217,9 @@ glm::vec3 GltfBsdf::eval_cos(const glm::vec3& wo, const glm::vec3& wi) const {
 }
 
 float GltfBsdf::specular_probability(const glm::vec3& wo) const {
-  const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base_color, metallic);
-  const float specular = luminance(schlick(f0, wo.z));
-  const float diffuse = luminance(base_color * (1.0f - metallic)) * (1.0f - specular);
-  if (diffuse <= 0.0f) return 1.0f;
-  return std::clamp(specular / (specular + diffuse), 0.05f, 0.95f);
+  const BaseAlbedos albedos = base_albedos(*this, wo.z);
+  if (albedos.diffuse <= 0.0f) return 1.0f;
+  return std::clamp(albedos.specular / (albedos.specular + albedos.diffuse), 0.05f, 0.95f);
 }
 
 float GltfBsdf::pdf(const glm::vec3& wo, const glm::vec3& wi) const {
@@ -221,11 +240,10 @@ float GltfBsdf::pdf(const glm::vec3& wo, const glm::vec3& wi) const {
   return p_coat * coat + (1.0f - p_coat) * base;
 }
 
-GltfBsdf::Sample GltfBsdf::sample(const glm::vec3& wo, float u_lobe, glm::vec2 u2) const {
+GltfBsdf::Sample GltfBsdf::sample(const glm::vec3& wo, glm::vec2 u) const {
   Sample result;
   if (wo.z <= 0.0f) return result;
-  result.wi = sample_layered_lobes(wo, u_lobe, u2, coat_probability(wo), coat_normal, coat_alpha(), specular_probability(wo),
-                                   alpha());
+  result.wi = sample_layered_lobes(wo, u, coat_probability(wo), coat_normal, coat_alpha(), specular_probability(wo), alpha());
   if (result.wi.z <= 0.0f) return result;
   result.pdf = pdf(wo, result.wi);
   if (result.pdf > 0.0f) result.weight = eval_cos(wo, result.wi) / result.pdf;
@@ -278,10 +296,10 @@ ShadingBsdf::Evaluation ShadingBsdf::evaluate(const glm::vec3& wi) const {
   return result;
 }
 
-GltfBsdf::Sample ShadingBsdf::sample(float u_lobe, glm::vec2 u2) const {
+GltfBsdf::Sample ShadingBsdf::sample(glm::vec2 u) const {
   GltfBsdf::Sample result;
   if (wo_.z <= 0.0f) return result;
-  result.wi = sample_layered_lobes(wo_, u_lobe, u2, p_coat_, coat_normal_, coat_alpha_, p_specular_, alpha_);
+  result.wi = sample_layered_lobes(wo_, u, p_coat_, coat_normal_, coat_alpha_, p_specular_, alpha_);
   if (result.wi.z <= 0.0f) return result;
   const Evaluation evaluation = evaluate(result.wi);
   result.pdf = evaluation.pdf;

@@ -36,8 +36,9 @@ struct GltfBsdf {
     glm::vec3 weight{0.0f};  // eval_cos / pdf
     float pdf = 0.0f;
   };
-  // u_lobe picks coat, diffuse or specular; u2 samples within the lobe (GGX visible normals).
-  Sample sample(const glm::vec3& wo, float u_lobe, glm::vec2 u2) const;
+  // u.x picks the coat, specular or diffuse lobe and, rescaled within the lobe's
+  // share, samples the direction with u.y (GGX visible normals or cosine-weighted).
+  Sample sample(const glm::vec3& wo, glm::vec2 u) const;
 
   float specular_probability(const glm::vec3& wo) const;
   // c F(n.v): the share of light the coat reflects, and what the base below loses.
@@ -62,7 +63,9 @@ class ShadingBsdf {
     float pdf = 0.0f;
   };
   Evaluation evaluate(const glm::vec3& wi) const;
-  GltfBsdf::Sample sample(float u_lobe, glm::vec2 u2) const;
+  GltfBsdf::Sample sample(glm::vec2 u) const;
+  // Probability that sample() picks the diffuse lobe (0 for metals and black bases).
+  float diffuse_probability() const { return (1.0f - p_coat_) * (1.0f - p_specular_); }
 
  private:
   GltfBsdf bsdf_;

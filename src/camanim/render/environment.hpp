@@ -26,9 +26,9 @@ class Environment {
   Sample sample(glm::vec2 u) const;
   float pdf(const glm::vec3& direction) const;
 
-  // Whether next-event estimation towards the environment pays: only maps have
-  // bright spots; a constant colour or the smooth sky is found as well by BSDF
-  // sampling alone, which saves a shadow ray per bounce.
+  // Whether next-event estimation samples the environment by sample(): only maps
+  // have bright spots; the path integrator samples a constant colour or the smooth
+  // sky by cosine-weighted directions instead (integrators.cpp).
   bool needs_light_sampling() const { return settings_.kind == EnvironmentKind::map && total_weight_ > 0.0f; }
 
   // Mean radiance over the upper hemisphere, weighted by cosine (preview's ambient term).

@@ -203,6 +203,12 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
   float previous_tree_share = 1.0f;  // probability that next-event estimation sampled the tree there
   const LightSet& lights = scene.lights();
   const Environment& environment = scene.environment();
+  glm::vec3 previous_sky_normal(0.0f);  // the shading normal of cosine-weighted sky sampling there, or 0
+  // The density with which next-event estimation at the previous vertex sampled `to` towards the environment.
+  const auto previous_sky_pdf = [&](const glm::vec3& to) {
+    if (environment.needs_light_sampling()) return environment.pdf(to);
+    return std::max(0.0f, glm::dot(previous_sky_normal, to)) * kInvPi;
+  };
   const bool split = settings.aov_specular;
   // Per channel, the GGX lobes' share of the first hit's BSDF in the sampled
   // direction: the part of everything gathered past the first hit that is specular.
@@ -233,9 +239,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     // Every ray of the path at the camera sample's time, so that animated objects stay put along it.
     if (!scene.tracer().intersect(origin, direction, 0.0f, kInfinity, hit, camera_ray.time)) {
       const glm::vec3 sky = environment.radiance(direction);
-      const float weight = bounce == 0 || !environment.needs_light_sampling()
-                               ? 1.0f
-                               : power_heuristic(previous_bsdf_pdf, environment.pdf(direction));
+      const float weight = bounce == 0 ? 1.0f : power_heuristic(previous_bsdf_pdf, previous_sky_pdf(direction));
       add(throughput * sky * weight, bounce);
       break;
     }
@@ -269,8 +273,19 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
       add(throughput * direct.tree, bounce);
     }
 
-    const Environment::Sample sky = environment.needs_light_sampling() ? environment.sample(rng.get_2d(Slot::environment_point))
-                                                                        : Environment::Sample{};
+    // Next-event estimation of the environment: a map by its importance; a smooth one
+    // (constant, analytic sky) by cosine-weighted directions about the shading normal,
+    // where the BSDF has a diffuse lobe for them to match (glossy lobes find it by BSDF sampling).
+    Environment::Sample sky;
+    const bool sky_by_cosine = !environment.needs_light_sampling() && bsdf.diffuse_probability() > 0.0f;
+    if (environment.needs_light_sampling()) {
+      sky = environment.sample(rng.get_2d(Slot::environment_point));
+    } else if (sky_by_cosine) {
+      const glm::vec3 local = sample_cosine_hemisphere(rng.get_2d(Slot::environment_point));
+      sky.direction = frame.to_world(local);
+      sky.pdf = local.z * kInvPi;
+      sky.radiance = environment.radiance(sky.direction);
+    }
     if (sky.pdf > 0.0f && glm::dot(sky.direction, surface.geometric_normal) > 0.0f) {
       const ShadingBsdf::Evaluation f = bsdf.evaluate(frame.to_local(sky.direction));
       if (max_component(f.f_cos) > 0.0f && max_component(sky.radiance) > 0.0f) {
@@ -284,8 +299,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
       }
     }
 
-    const float u_lobe = rng.get_1d(Slot::bsdf_lobe);
-    const GltfBsdf::Sample scattered = bsdf.sample(u_lobe, rng.get_2d(Slot::bsdf_direction));
+    const GltfBsdf::Sample scattered = bsdf.sample(rng.get_2d(Slot::bsdf_direction));
     if (!(scattered.pdf > 0.0f)) break;
     const glm::vec3 next_direction = frame.to_world(scattered.wi);
     if (glm::dot(next_direction, surface.geometric_normal) <= 0.0f) break;  // below the true surface
@@ -299,6 +313,7 @@ RadianceResult radiance_path(const RenderScene& scene, const RenderSettings& set
     previous_point = surface.position;
     previous_normal = surface.geometric_normal;
     previous_tree_share = direct.tree_share;
+    previous_sky_normal = sky_by_cosine ? surface.shading_normal : glm::vec3(0.0f);
 
     if (bounce >= 2) {  // Russian roulette, keeping the estimate unbiased
       const float survive = std::min(0.95f, max_component(throughput));
