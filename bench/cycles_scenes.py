@@ -5,9 +5,9 @@
 #   blender -b --factory-startup --python bench/cycles_scenes.py -- MODEL OUTDIR W H BOUNCES THREADS \
 #           PX PY PZ TX TY TZ VFOV WORLD KEEP_LIGHTS JOB...
 #
-# A JOB is NAME:SPP:THRESHOLD; THRESHOLD 0 renders SPP samples everywhere, above
-# 0 turns on Cycles' adaptive sampling with that noise threshold and SPP as its
-# maximum. Prints "CYCLES_JOB NAME SECONDS" per job, and first the seconds of a
+# A JOB is NAME:SPP:THRESHOLD[:MIN_SPP]; THRESHOLD 0 renders SPP samples everywhere,
+# above 0 turns on Cycles' adaptive sampling with that noise threshold, SPP as its
+# maximum and MIN_SPP as adaptive_min_samples (0 or none: Cycles' automatic minimum). Prints "CYCLES_JOB NAME SECONDS" per job, and first the seconds of a
 # 1-spp render as "CYCLES_ONE_SAMPLE SECONDS". WORLD is the strength of a
 # white world. KEEP_LIGHTS 1 keeps the file's KHR_lights_punctual lights, set to
 # camanim's units (point: 4 pi I watts, sun: its illuminance as W/m^2, no radius).
@@ -59,7 +59,7 @@ def main():
     width, height, bounces, threads = (int(a) for a in args[2:6])
     px, py, pz, tx, ty, tz, vfov, world_strength = (float(a) for a in args[6:14])
     keep_lights = args[14] == "1"
-    jobs = [job.split(":") for job in args[15:]]
+    jobs = [(job.split(":") + ["0"])[:4] for job in args[15:]]
 
     scene = blender_scene.import_model(model, keep_lights)
     if keep_lights:
@@ -78,12 +78,12 @@ def main():
     start = time.perf_counter()
     bpy.ops.render.render()
     print(f"CYCLES_ONE_SAMPLE {time.perf_counter() - start:.4f}", flush=True)
-    for name, spp, threshold in jobs:
+    for name, spp, threshold, min_spp in jobs:
         cycles.samples = int(spp)
         cycles.use_adaptive_sampling = float(threshold) > 0.0
         if cycles.use_adaptive_sampling:
             cycles.adaptive_threshold = float(threshold)
-            cycles.adaptive_min_samples = 0  # automatic, as camanim's --min-spp 0
+            cycles.adaptive_min_samples = int(min_spp)  # the script gives camanim's --min-spp
         start = time.perf_counter()
         bpy.ops.render.render()
         seconds = time.perf_counter() - start

@@ -10,9 +10,14 @@
 #     to reach the error Cycles has at --spp without it: each renderer runs a sweep
 #     of noise thresholds, and the time at the target error is interpolated
 #     log-log between the two sweep points around it ('~' marks an extrapolation).
+#     Both take the same first samples per pixel: --min-spp (default camanim's
+#     automatic choice, the power of two >= 4 whose square reaches --max-spp) is
+#     given to camanim and as Cycles' adaptive_min_samples (whose own automatic
+#     minimum differs).
 #
 #   bench/cycles_scenes.sh [--build DIR] [--resolution WxH] [--spp N] [--reference-spp N] [--bounces N]
-#                          [--threads N] [--thresholds "T1 T2 ..."] [--max-spp N] [--scenes "a b"] [--work DIR]
+#                          [--threads N] [--thresholds "T1 T2 ..."] [--max-spp N] [--min-spp N]
+#                          [--scenes "a b"] [--work DIR]
 set -euo pipefail
 
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -24,10 +29,16 @@ bounces=4
 threads=2
 thresholds="0.5 0.25 0.1 0.05"
 max_spp=256
+min_spp=0  # 0: camanim's automatic choice for --max-spp, computed below
 scenes="engine truck clearcoat colonnade"
 work=/tmp/camanim-bench/scenes
 
-parse_options "build resolution spp reference_spp bounces threads thresholds max_spp scenes work" '2,16p' "$@"
+parse_options "build resolution spp reference_spp bounces threads thresholds max_spp min_spp scenes work" '2,20p' "$@"
+if [[ "$min_spp" -le 0 ]]; then  # render_settings.cpp, adaptive_min_spp
+  min_spp=4
+  while (( min_spp * min_spp < max_spp )); do min_spp=$((min_spp * 2)); done
+  (( min_spp > max_spp )) && min_spp=$max_spp
+fi
 width="${resolution%x*}"
 height="${resolution#*x}"
 
@@ -61,7 +72,7 @@ scene_setup() {
 
 camanim_render() {  # out spp [adaptive threshold]
   local extra=()
-  [[ $# -ge 3 ]] && extra=(--adaptive --noise-threshold "$3")
+  [[ $# -ge 3 ]] && extra=(--adaptive --noise-threshold "$3" --min-spp "$min_spp")
   local out
   out=$("$camanim" render "$model" "$work/camera.json" -o "$1_####.exr" --frames 0 --integrator path \
         --spp "$2" --max-bounces "$bounces" --environment constant --environment-color "$world,$world,$world" \
@@ -71,7 +82,7 @@ camanim_render() {  # out spp [adaptive threshold]
 }
 
 echo "settings  ${width}x${height}, $spp spp (references $reference_spp), $bounces bounces, no clamping, no denoising, $threads threads"
-echo "adaptive  thresholds $thresholds, at most $max_spp spp, automatic minimum; target error: Cycles' at $spp spp"
+echo "adaptive  thresholds $thresholds, at most $max_spp spp, at least $min_spp spp on both sides; target error: Cycles' at $spp spp"
 echo "load      $(uptime | sed 's/.*load average/load average/')"
 results="$work/results.txt"
 : >"$results"
@@ -81,7 +92,7 @@ for name in $scenes; do
   tools path "$px" "$py" "$pz" "$tx" "$ty" "$tz" "$vfov" "$width" "$height" "$work/camera.json"
   dir="$work/$name"; mkdir -p "$dir"
   jobs=("reference:$reference_spp:0" "equal:$spp:0")
-  for t in $thresholds; do jobs+=("adaptive_$t:$max_spp:$t"); done
+  for t in $thresholds; do jobs+=("adaptive_$t:$max_spp:$t:$min_spp"); done
   cycles_out=$(blender -b --factory-startup --python "$here/cycles_scenes.py" -- "$model" "$dir" "$width" "$height" \
                "$bounces" "$threads" "$px" "$py" "$pz" "$tx" "$ty" "$tz" "$vfov" "$world" "$keep_lights" "${jobs[@]}" 2>&1) \
     || { echo "$cycles_out" | tail -20 >&2; echo "cycles_scenes.sh: Blender failed on $model" >&2; exit 3; }
