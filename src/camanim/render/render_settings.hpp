@@ -122,7 +122,7 @@ std::string describe_lighting(const LightingSettings& lighting);
 // The day the renderer's pixels last changed on purpose (".3": the third change that day). Frame fingerprints
 // carry it, so `--skip-existing` re-renders frames an older renderer made; bump it
 // in the commit that rewrites the regression references.
-inline constexpr const char* kPixelRevision = "2026-12-17.3";
+inline constexpr const char* kPixelRevision = "2026-12-24.1";
 
 // The settings that change the pixels of `settings.integrator`, as one line of
 // "key=value" text (part of every frame's fingerprint and header): options an
