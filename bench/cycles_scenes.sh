@@ -12,8 +12,8 @@
 #     log-log between the two sweep points around it ('~' marks an extrapolation).
 #     Both take the same first samples per pixel: --min-spp (default camanim's
 #     automatic choice, the power of two >= 4 whose square reaches --max-spp) is
-#     given to camanim and as Cycles' adaptive_min_samples (whose own automatic
-#     minimum differs).
+#     given to camanim and as Cycles' adaptive_min_samples (not left to each
+#     renderer's own automatic rule).
 #
 #   bench/cycles_scenes.sh [--build DIR] [--resolution WxH] [--spp N] [--reference-spp N] [--bounces N]
 #                          [--threads N] [--thresholds "T1 T2 ..."] [--max-spp N] [--min-spp N]
