@@ -1,1 +1,1 @@
-target_sources(camanim_tests PRIVATE test_bsdf.cpp test_render.cpp test_environment.cpp test_adaptive.cpp test_light_tree.cpp test_texture_filtering.cpp test_texture_shimmer.cpp)
+target_sources(camanim_tests PRIVATE test_bsdf.cpp test_render.cpp test_camera_coverage.cpp test_environment.cpp test_adaptive.cpp test_light_tree.cpp test_texture_filtering.cpp test_texture_shimmer.cpp)

@@ -17,6 +17,8 @@ class Environment {
   Environment(const EnvironmentSettings& settings, FloatImage map = {});
 
   glm::vec3 radiance(const glm::vec3& direction) const;
+  // Whether radiance() is the same in every direction (a constant colour).
+  bool uniform() const { return settings_.kind == EnvironmentKind::constant; }
 
   struct Sample {
     glm::vec3 direction{0.0f};

@@ -45,6 +45,8 @@ PixelKernel::PixelKernel(const RenderScene& scene, const FrameCamera& camera, co
   // The frame's own instant within the window (where its header pose is).
   if (motion_ && motion_->shutter().window() > 0.0)
     frame_time_ = static_cast<float>(std::clamp(-motion_->shutter().window_start() / motion_->shutter().window(), 0.0, 1.0));
+  if (settings.integrator == Integrator::path && simple_pinhole_ && !motion_ && !scene.geometry().has_movable_instances())
+    coverage_ = CameraCoverage(scene.geometry(), camera, FilterSampler::kRadius);
 }
 
 CameraRay PixelKernel::sample_ray(glm::dvec2 pixel, const SampleStream& rng, RayFootprint& footprint) const {
@@ -63,6 +65,10 @@ CameraRay PixelKernel::sample_ray(glm::dvec2 pixel, const SampleStream& rng, Ray
 }
 
 void PixelKernel::add_samples(int x, int y, int first, int end, SampleSums& sums) const {
+  if (!coverage_.may_hit(x, y)) {
+    add_sky_samples(x, y, first, end, sums);
+    return;
+  }
   const PixelSampler pixel(settings_->seed, frame_, x, y);
   for (int s = first; s < end; ++s) {
     SampleStream rng(pixel, s);
@@ -83,17 +89,49 @@ void PixelKernel::add_samples(int x, int y, int first, int end, SampleSums& sums
       case Integrator::preview:   // 4 x 4 blocks: preview_blocks.hpp
       case Integrator::eyelight: break;  // packets: see the eyelight blocks in renderer.cpp
     }
-    if (!result.hit && settings_->transparent_background) result.radiance = glm::vec3(0.0f);
-    if (!finite(result.radiance) || !finite(result.specular)) {
-      ++sums.nonfinite;
-      result.radiance = glm::vec3(0.0f);
-      result.specular = glm::vec3(0.0f);
-    }
-    sums.radiance += result.radiance;
-    sums.specular += result.specular;
-    sums.covered += result.hit ? 1 : 0;
-    ++sums.count;
+    add_result(result, sums);
   }
+}
+
+// Each sample is what radiance_path returns for a camera ray that escapes: the
+// environment behind it, all diffuse (0 + x and 1 * x are exact, so the sums match
+// to the bit). A uniform environment needs neither random numbers nor directions.
+void PixelKernel::add_sky_samples(int x, int y, int first, int end, SampleSums& sums) const {
+  const Environment& environment = scene_->environment();
+  RadianceResult escaped;
+  if (environment.uniform()) {  // one sample's sums, added end - first times
+    escaped.radiance = environment.radiance(pinhole_.forward);
+    SampleSums one;
+    add_result(escaped, one);
+    for (int s = first; s < end; ++s) {
+      sums.radiance += one.radiance;
+      sums.specular += one.specular;
+      sums.nonfinite += one.nonfinite;
+      ++sums.count;
+    }
+    return;
+  }
+  const PixelSampler pixel(settings_->seed, frame_, x, y);
+  for (int s = first; s < end; ++s) {
+    const SampleStream rng(pixel, s);
+    const glm::vec2 offset = filter_.sample(rng.pixel_filter());
+    escaped.radiance = environment.radiance(
+        pinhole_.direction(static_cast<float>(x) + 0.5f + offset.x, static_cast<float>(y) + 0.5f + offset.y));
+    add_result(escaped, sums);
+  }
+}
+
+void PixelKernel::add_result(RadianceResult result, SampleSums& sums) const {
+  if (!result.hit && settings_->transparent_background) result.radiance = glm::vec3(0.0f);
+  if (!finite(result.radiance) || !finite(result.specular)) {
+    ++sums.nonfinite;
+    result.radiance = glm::vec3(0.0f);
+    result.specular = glm::vec3(0.0f);
+  }
+  sums.radiance += result.radiance;
+  sums.specular += result.specular;
+  sums.covered += result.hit ? 1 : 0;
+  ++sums.count;
 }
 
 }  // namespace camanim::render

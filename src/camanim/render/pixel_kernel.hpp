@@ -9,6 +9,7 @@
 
 #include "camanim/camera/camera_motion.hpp"
 #include "camanim/camera/frame_camera.hpp"
+#include "camanim/render/camera_coverage.hpp"
 #include "camanim/render/integrators.hpp"
 #include "camanim/render/ray_footprint.hpp"
 #include "camanim/render/render_settings.hpp"
@@ -62,7 +63,8 @@ class PixelKernel {
   // Adds samples [first, end) of pixel (x, y) to `sums` for the integrators that
   // trace one camera ray at a time (path, ao). Sample s is the same
   // whichever range it is rendered in, so a pixel's estimate never depends on
-  // how its samples were split into rounds.
+  // how its samples were split into rounds. Path samples of pixels whose camera
+  // rays cannot hit anything (coverage()) are resolved as misses without tracing.
   void add_samples(int x, int y, int first, int end, SampleSums& sums) const;
 
   const RenderScene& scene() const { return *scene_; }
@@ -80,6 +82,9 @@ class PixelKernel {
   const FilterSampler& filter() const { return filter_; }
   // The footprint of a camera sample's ray, scaled by footprint_scale(spp).
   RayFootprint footprint(const glm::vec3& direction) const { return spread_.footprint(direction); }
+  // The pixels the path integrator traces: all but those no camera ray of which
+  // can hit geometry, for a still pinhole camera in a scene where nothing moves.
+  const CameraCoverage& coverage() const { return coverage_; }
 
  private:
   const RenderScene* scene_;
@@ -92,6 +97,10 @@ class PixelKernel {
   CameraSpread spread_;
   const CameraMotion* motion_;
   float frame_time_ = 0.0f;
+  CameraCoverage coverage_;
+
+  void add_sky_samples(int x, int y, int first, int end, SampleSums& sums) const;
+  void add_result(RadianceResult result, SampleSums& sums) const;
 };
 
 // The camera ray through continuous pixel coordinates, through the thin lens
