@@ -52,6 +52,11 @@ class FilmProjection {
 
 // The pixels whose samples reach film positions [lower, upper] along one axis, clamped to [0, size).
 bool pixel_span(double lower, double upper, double reach, int size, int& first, int& last) {
+  if (std::isnan(lower) || std::isnan(upper)) {  // never from finite vertices; every pixel, to stay safe
+    first = 0;
+    last = size - 1;
+    return true;
+  }
   const double a = std::ceil(lower - 0.5 - reach), b = std::floor(upper - 0.5 + reach);
   if (!(a <= b) || b < 0.0 || a > size - 1.0) return false;
   first = static_cast<int>(std::max(a, 0.0));
