@@ -66,9 +66,9 @@ struct NforSettings {
   // The default fits every pixel and averages: lower error than each pixel's own
   // fit, and with the sparse first pass below cheaper (docs/denoise.md).
   int fit_stride = 1;
-  // The same for the first of two passes, which only makes the second pass's guide:
-  // every third pixel costs it no error.
-  int first_fit_stride = 3;
+  // The same for the first of two passes, which only makes the second pass's guide
+  // (every third pixel is a little cheaper, but a worse guide on smooth regions).
+  int first_fit_stride = 2;
 };
 
 // The cross-filtered mean of `signal`'s two halves, guided by `frame`'s features.
