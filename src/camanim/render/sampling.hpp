@@ -72,8 +72,10 @@ enum class Slot : std::uint8_t {
   light_select,      // 1D: which punctual light
   emitter_select,    // 1D: which emissive triangle
   emitter_point,     // 2D: where on it
-  environment_point, // 2D: environment-map direction
-  bsdf_lobe,         // 1D: specular or diffuse
+  environment_point, // 2D: environment direction (a map's importance, or cosine-weighted for a smooth sky)
+  // Unused since the lobe is chosen by bsdf_direction's first number; kept so that
+  // the slots after it keep their Sobol dimensions (preview and ao pixels).
+  bsdf_lobe,
   bsdf_direction,    // 2D: the scattered direction
   roulette,          // 1D: Russian roulette
   occlusion,         // 2D: ambient-occlusion direction (preview, ao)
